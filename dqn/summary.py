@@ -5,9 +5,9 @@
 Reads each run dir's ``metrics.csv`` and ``config.yaml``. Per block of episodes: epsilon at
 its end, mean return and episode length, the best episode, the share of episodes with a
 positive return and the env steps/s of training. Then one line per run with its totals
-(episodes, env steps, training seconds, seconds per episode), the figures to set next to the
-study's "Deep Q: 3861 s for 10000 episodes". A run still in progress is summarized as far as
-it got.
+(episodes, median return, env steps, training seconds, seconds per episode), the figures to
+set next to the study's "Deep Q: 3861 s for 10000 episodes". A run still in progress is
+summarized as far as it got.
 """
 
 from __future__ import annotations
@@ -32,6 +32,7 @@ class Span(NamedTuple):
     last: int
     epsilon: float  # of the last episode
     mean_return: float
+    median_return: float
     mean_length: float
     best: float
     positive: float  # share of episodes with a return > 0
@@ -71,6 +72,7 @@ def span(rows: list[dict[str, str]], seconds_before: float = 0.0) -> Span:
         last=int(rows[-1]["episode"]),
         epsilon=float(rows[-1]["epsilon"]),
         mean_return=float(returns.mean()),
+        median_return=float(np.median(returns)),
         mean_length=float(lengths.mean()),
         best=float(returns.max()),
         positive=float((returns > 0).mean()),
@@ -103,14 +105,14 @@ def markdown(runs: list[Run], size: int) -> str:
             )
     lines += [
         "",
-        "| run | episodes | env steps | training seconds | s / episode | env steps/s |",
-        "|---|---|---|---|---|---|",
+        "| run | episodes | median return | env steps | training seconds | s / episode | env steps/s |",
+        "|---|---|---|---|---|---|---|",
     ]
     for run in runs:
         t = span(run.rows)
         lines.append(
-            f"| {run.name} | {t.last} | {t.env_steps} | {t.seconds:.0f} | {t.seconds / len(run.rows):.3f}"
-            f" | {t.steps_per_second:.0f} |"
+            f"| {run.name} | {t.last} | {t.median_return:.1f} | {t.env_steps} | {t.seconds:.0f}"
+            f" | {t.seconds / len(run.rows):.3f} | {t.steps_per_second:.0f} |"
         )
     return "\n".join(lines)
 

@@ -32,7 +32,8 @@ def test_blocks_summarize_each_span_of_episodes(run_dir):
     assert (run.variant, run.bins, len(run.rows)) == ("replay", 5, 5)
     first, second, last = blocks(run.rows, 2)
     assert (first.first, first.last, first.epsilon, first.best) == (1, 2, 1.0, 20.0)
-    assert first.mean_return == -40.0 and first.mean_length == 100.0 and first.positive == 0.5
+    assert first.mean_return == first.median_return == -40.0
+    assert first.mean_length == 100.0 and first.positive == 0.5
     assert first.env_steps == 200 and first.seconds == 4.0 and first.steps_per_second == 50.0
     # The second block's seconds start where the first block's wall clock ended.
     assert (second.env_steps, second.seconds, second.steps_per_second) == (1700, 17.0, 100.0)
@@ -43,7 +44,7 @@ def test_the_cli_prints_blocks_and_totals(run_dir, capsys):
     assert main([str(run_dir), "--block", "2"]) == 0
     out = capsys.readouterr().out
     assert "| run | replay, 5 bins | 1-2 | 1.00 | -40.0 | 100 | 20.0 | 50.0% | 50 |" in out
-    assert "| run | 5 | 3500 | 37 | 7.400 | 95 |" in out
+    assert "| run | 5 | -5.0 | 3500 | 37 | 7.400 | 95 |" in out
 
 
 def test_a_dir_that_is_not_a_dqn_run_is_one_line_exit_2(tmp_path, capsys):
