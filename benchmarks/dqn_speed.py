@@ -51,7 +51,7 @@ def measure(args: argparse.Namespace) -> tuple[str, list[dict[str, str]], float 
         path = args.run / "metrics.csv"
         if not path.is_file():
             sys.exit(f"error: --run: {args.run} has no metrics.csv")
-        return f"python -m dqn.run --out {args.run}", read_metrics(path), None
+        return f"the run in {args.run}", read_metrics(path), None
     command = f"python -m dqn.run --episodes {args.episodes} --seed {args.seed} " + (
         f"--config {args.config}" if args.config else f"--variant {args.variant}"
     )
