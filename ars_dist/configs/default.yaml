@@ -1,19 +1,37 @@
-# The fastest config we found that solves BipedalWalker-v3 (mean >= 300 over 100 episodes).
-# Phase 1 learns to walk on a per-step clipped reward ([-1, 1], so a fall costs -1, not -100:
-# falling is no longer worse than standing still, the local optimum the raw reward gets
-# stuck in). Phase 2, from iteration 194 (where our calibration run switched), trains on the
-# unmodified reward, so falls cost -100 again, with a smaller step and 1000-step training
-# episodes that reward covering ground fast. Evaluation always uses the unmodified reward.
-# Seed 0 solves at iteration 290 (see the README for time and env steps).
-num_directions: 32
-top_directions: 16
+# The default: learns to walk BipedalWalker-v3 from the zero policy, from any seed we tried,
+# and stops when a 100-episode check on the unmodified reward passes mean >= 310 with at most
+# 2% falls (above gymnasium's 300, so the walker keeps its margin on unseen seeds).
+# How we chose every number: docs/calibration.md.
+#
+# Phase 0 learns to walk on a per-step clipped reward ([-1, 1]: a fall costs -1, not -100, so
+# falling is not worse than standing still, the trap the raw reward sets), with a large noise
+# and a floor of 0.3 on the observation std so the lidar weights are not amplified ~27x.
+# When the cheap 10-episode evaluation first shows a walker (mean >= 100), phase 1 trains on
+# the raw reward with a fall costing -10 instead of -100, with 32 directions, a smaller step and
+# noise, and 1000-step training episodes that pay for covering ground fast. From an evaluation
+# of 280, phase 2 trains on full-length episodes, which lifts the ceiling of the last mile.
+# A run that has not begun to walk within 3 M env steps restarts (deterministically) from zero.
+num_directions: 16
+top_directions: 8
 step_size: 0.04
-noise_std: 0.03
+noise_std: 0.06
 reward_clip: 1.0
 max_episode_steps: 1200
-iterations: 1000
+obs_std_floor: 0.3
+check_mean: 310
+check_max_falls: 0.02
+restart_env_steps: 3000000
+max_restarts: 3
+iterations: 5000
+max_env_steps: 25000000
 phases:
-  - from_iteration: 194
-    step_size: 0.02
+  - when_eval_above: 100
     reward_clip: null
+    fall_penalty: -10.0
+    num_directions: 32
+    top_directions: 16
+    step_size: 0.02
+    noise_std: 0.03
     max_episode_steps: 1000
+  - when_eval_above: 280
+    max_episode_steps: null
