@@ -124,7 +124,8 @@ def plan(args: argparse.Namespace) -> list[Trial]:
             for seed in seeds:
                 flags = {"seed": seed, **{k: v for k, v in budget.items() if v is not None}}
                 cfg = from_mapping(flags, base=base, source="flags")
-                run_dir = str(args.out / "runs" / f"{tag}__seed{seed}")
+                # Absolute: Tune runs each trial in a working dir of its own.
+                run_dir = str(args.out.resolve() / "runs" / f"{tag}__seed{seed}")
                 trials.append(Trial(tag, seed, cfg.to_dict(), run_dir))
     names = [t.name for t in trials]
     if len(set(names)) != len(names):

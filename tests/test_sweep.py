@@ -43,8 +43,17 @@ def test_a_two_trial_sweep_equals_the_cli_runs_bit_for_bit(full_run, tmp_path):
     config = tmp_path / "tiny.yaml"
     config.write_text(yaml.safe_dump(TINY))
     out = tmp_path / "sweep"
-    done = run_cli(
-        "ars_dist.sweep", "--config", str(config), "--seeds", "0-1", "--iterations", "4", "--out", str(out)
+    done = run_cli(  # a relative --out, as users type it: Tune runs trials in dirs of its own
+        "ars_dist.sweep",
+        "--config",
+        str(config),
+        "--seeds",
+        "0-1",
+        "--iterations",
+        "4",
+        "--out",
+        "sweep",
+        cwd=tmp_path,
     )
     assert done.returncode == 0, done.stderr
     _same_run(out / "runs" / "tiny__seed0", full_run)  # full_run: the same config, seed 0, 2 workers
