@@ -57,6 +57,32 @@ def verdicts(rows: list[dict], median: dict[str, float] | None) -> dict[str, boo
     }
 
 
+def table(record: dict) -> str:
+    """The per-seed table, the median and the targets met or missed, in Markdown (also in the docs)."""
+    rows, median, args = record["rows"], record["median"], record["args"]
+    solved = sum(r["solved"] for r in rows)
+    lines = [
+        f"Config `{args['config']}`, {args['workers_per_trial']} workers per seed, budget "
+        f"{args['max_env_steps'] / 1e6:g} M env steps: **{solved} of {len(rows)} seeds solved**.",
+        "",
+        "| seed | solved | iteration | env steps | training min | 100-episode check | falls |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['seed']} | {'yes' if r['solved'] else 'no'} | {r['iteration']} | {r['env_steps']:,} | "
+            f"{r['training_seconds'] / 60:.1f} | {r['check_mean']:.1f} | {r['check_falls']:.0%} |"
+        )
+    if median is None:
+        lines.append(f"| median of {len(rows)} | not solved by the median seed | | | | | |")
+    else:
+        minutes = median["training_seconds"] / 60
+        lines.append(f"| median of {len(rows)} | | | {median['env_steps']:,.0f} | {minutes:.1f} | | |")
+    lines.append("")
+    lines += [f"- {target}: {'met' if met else 'MISSED'}" for target, met in record["targets"].items()]
+    return "\n".join(lines) + "\n"
+
+
 def sweep_command(args: argparse.Namespace) -> list[str]:
     """The sweep to run: a new one, or --resume of OUT when it holds this very sweep."""
     spec_path = args.out / "sweep.json"
@@ -97,26 +123,13 @@ def main() -> None:
     rows = json.loads((args.out / "results.json").read_text())
     median = median_to_solve(rows)
     targets = verdicts(rows, median)
-    solved = sum(r["solved"] for r in rows)
-    print(
-        f"\nTime to solve, config {args.config}, {args.workers_per_trial} workers per seed, budget "
-        f"{args.max_env_steps / 1e6:g} M env steps: {solved} of {len(rows)} seeds solved\n"
-    )
-    print("| seed | solved | iteration | env steps | training min | 100-episode check | falls |")
-    print("|---|---|---|---|---|---|---|")
-    for r in rows:
-        print(
-            f"| {r['seed']} | {'yes' if r['solved'] else 'no'} | {r['iteration']} | {r['env_steps']:,} | "
-            f"{r['training_seconds'] / 60:.1f} | {r['check_mean']:.1f} | {r['check_falls']:.0%} |"
-        )
-    if median is None:
-        print(f"| median of {len(rows)} | not solved by the median seed | | | | | |")
-    else:
-        minutes = median["training_seconds"] / 60
-        print(f"| median of {len(rows)} | | | {median['env_steps']:,.0f} | {minutes:.1f} | | |")
-    print()
-    for target, met in targets.items():
-        print(f"- {target}: {'met' if met else 'MISSED'}")
+    record = {
+        "args": {**vars(args), "out": str(args.out)},
+        "rows": rows,
+        "median": median,
+        "targets": targets,
+    }
+    print("\n" + table(record))
     dirs = [str(args.out / "runs" / f"{r['config']}__seed{r['seed']}") for r in rows]
     labels = [f"seed {r['seed']}" for r in rows]
     subprocess.run(
@@ -135,12 +148,6 @@ def main() -> None:
         check=True,
     )
     RESULTS.mkdir(exist_ok=True)
-    record = {
-        "args": {**vars(args), "out": str(args.out)},
-        "rows": rows,
-        "median": median,
-        "targets": targets,
-    }
     (RESULTS / "time_to_solve.json").write_text(json.dumps(record, indent=1))
 
 

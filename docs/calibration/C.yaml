@@ -1,0 +1,9 @@
+num_directions: 32
+top_directions: 32
+step_size: 0.02
+noise_std: 0.05
+reward_clip: 1.0
+obs_std_floor: 0.1
+iterations: 1000
+max_env_steps: 5000000
+tensorboard: false

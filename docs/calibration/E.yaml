@@ -1,0 +1,10 @@
+num_directions: 32
+top_directions: 16
+step_size: 0.08
+noise_std: 0.03
+reward_clip: 1.0
+max_episode_steps: 1200
+obs_std_floor: 0.1
+iterations: 1000
+max_env_steps: 3000000
+tensorboard: false

@@ -1,0 +1,11 @@
+num_directions: 32
+top_directions: 16
+step_size: 0.02
+noise_std: 0.03
+fall_penalty: -10.0
+max_episode_steps: 1200
+obs_std_floor: 0.3
+check_mean: 310
+check_max_falls: 0.02
+max_env_steps: 5000000
+tensorboard: false

@@ -1,0 +1,12 @@
+num_directions: 16
+top_directions: 8
+step_size: 0.04
+noise_std: 0.03
+reward_clip: 1.0
+max_episode_steps: 1200
+normalize_observations: false
+iterations: 2000
+max_env_steps: 1500000
+solve_threshold: 150
+solve_episodes: 1
+tensorboard: false

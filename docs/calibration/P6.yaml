@@ -1,0 +1,11 @@
+num_directions: 32
+top_directions: 16
+step_size: 0.02
+noise_std: 0.03
+max_episode_steps: 800
+obs_std_floor: 0.1
+check_mean: 310
+check_max_falls: 0.02
+iterations: 1000
+max_env_steps: 4000000
+tensorboard: false
