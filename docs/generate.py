@@ -1,11 +1,11 @@
-"""The generated parts of the docs: config key tables, CLI flag tables, metric columns, results.
+"""The generated parts of the docs: config key tables, CLI flag tables, metric columns.
 
     python docs/generate.py          # rewrites every generated block in README.md and docs/*.md
     python docs/generate.py --check  # exits 1 naming each block that differs (tests/test_docs.py)
 
 A block is the text between ``<!-- generated: NAME -->`` and ``<!-- end generated -->``; NAME
 is a key of :data:`BLOCKS`. The source of truth is the code: the config dataclasses' help
-metadata, the CLIs' argparse parsers and the benchmarks' JSON in ``benchmarks/results/``.
+metadata and the CLIs' argparse parsers.
 """
 
 from __future__ import annotations
@@ -53,14 +53,6 @@ def _phase_keys() -> str:
     return f"Triggers: {triggers}. Keys a phase may change: {', '.join(f'`{k}`' for k in PHASE_KEYS)}.\n"
 
 
-def _time_to_solve() -> str:
-    import json
-
-    from benchmarks.time_to_solve import RESULTS, table
-
-    return table(json.loads((RESULTS / "time_to_solve.json").read_text()))
-
-
 CLIS = ("ars_dist.run", "ars_dist.evaluate", "ars_dist.sweep", "ars_dist.plot", "dqn.run", "dqn.evaluate")
 CLIS += ("dqn.summary", "baselines.run")
 BLOCKS: dict[str, Callable[[], str]] = {
@@ -68,7 +60,6 @@ BLOCKS: dict[str, Callable[[], str]] = {
     "keys dqn": lambda: _keys("dqn"),
     "columns ars": _columns,
     "phase keys": _phase_keys,
-    "time to solve": _time_to_solve,
     **{f"flags {m}": (lambda m=m: _flags(m)) for m in CLIS},  # type: ignore[misc]
 }
 

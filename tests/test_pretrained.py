@@ -8,14 +8,18 @@ from ars_dist.checkpoint import pretrained_path
 from ars_dist.config import from_json, load_config
 from tests.conftest import run_cli
 
+# The bundled config that trained the shipped walker (seed 0): `first_default` until the
+# `default` of the "every seed walks" issue ships a walker of its own.
+TRAINED_BY = "first_default"
 
-def test_pretrained_is_plain_arrays_trained_by_the_default_config():
+
+def test_pretrained_is_plain_arrays_trained_by_a_bundled_config():
     path = pretrained_path()
     with np.load(path, allow_pickle=False) as ck:
         assert ck["theta"].shape == (4, 24) and ck["obs_mean"].shape == ck["obs_std"].shape == (24,)
         stored = str(ck["config"])
-    default, trained_with = load_config("default"), from_json(stored)
-    # Everything that shapes theta is the default config's (iterations and logging may differ).
+    bundled, trained_with = load_config(TRAINED_BY), from_json(stored)
+    # Everything that shapes theta is that config's (iterations and logging may differ).
     for key in (
         "num_directions",
         "top_directions",
@@ -27,8 +31,16 @@ def test_pretrained_is_plain_arrays_trained_by_the_default_config():
         "phases",
         "sigma_rewards",
         "normalize_observations",
+        "obs_std_floor",
+        "fall_penalty",
+        "reward_shift",
+        "step_size_decay",
+        "noise_std_decay",
+        "eval_every",
+        "eval_episodes",
+        "restart_env_steps",
     ):
-        assert getattr(trained_with, key) == getattr(default, key), key
+        assert getattr(trained_with, key) == getattr(bundled, key), key
 
 
 def test_pretrained_solves_over_100_episodes_on_the_pool():
