@@ -1,4 +1,4 @@
-"""The docs' generated tables (config keys, CLI flags, metric columns) match the code."""
+"""The docs: generated tables (config keys, CLI flags, metric columns) match the code, links resolve."""
 
 from __future__ import annotations
 
@@ -40,3 +40,16 @@ def test_the_check_fails_when_a_block_drifts(tmp_path, monkeypatch):
     assert generate.main(["--check"]) == 1 and "| stale |" in page.read_text()
     assert generate.main([]) == 0 and "| `num_directions` |" in page.read_text()
     assert generate.main(["--check"]) == 0
+
+
+def test_every_relative_link_and_figure_in_the_docs_exists():
+    import re
+
+    pages = [ROOT / "README.md", ROOT / "cluster" / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    broken = []
+    for page in pages:
+        for target in re.findall(r"\]\(([^)\s]+)\)", page.read_text()):
+            path = target.split("#")[0]
+            if path and "://" not in path and not (page.parent / path).exists():
+                broken.append(f"{page.relative_to(ROOT)}: {target}")
+    assert not broken, broken
