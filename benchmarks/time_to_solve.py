@@ -58,7 +58,7 @@ def verdicts(rows: list[dict], median: dict[str, float] | None) -> dict[str, boo
 
 
 def table(record: dict) -> str:
-    """The per-seed table, the median and the targets met or missed, in Markdown (also in the docs)."""
+    """The per-seed table, the median and the targets met or missed, in Markdown."""
     rows, median, args = record["rows"], record["median"], record["args"]
     solved = sum(r["solved"] for r in rows)
     lines = [
