@@ -47,7 +47,8 @@ def regime(name: str) -> tuple[ARSConfig, TrainState]:
         config, _, k = name.partition(":")
         base, phase = load_config(config), int(k or 0)
     cfg, _ = base.at((0,) * phase)
-    cfg = from_mapping({"eval_every": 0, "iterations": 10**6, "max_env_steps": None}, base=cfg)
+    overrides = {"eval_every": 0, "iterations": 10**6, "max_env_steps": None, "restart_env_steps": None}
+    cfg = from_mapping(overrides, base=cfg)
     info = describe_env(cfg.env_id)
     if phase == 0:
         return cfg, TrainState.initial(info.n_act, info.n_obs)
