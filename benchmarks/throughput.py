@@ -32,7 +32,7 @@ from ars_dist.config import ARSConfig, from_mapping, load_config
 from ars_dist.coordinator import Trainer
 from ars_dist.pool import WorkerPool
 from ars_dist.rollout import LocalPool
-from rlcore.cluster import connect
+from rlcore.cluster import connect, descendants
 from rlcore.envs import describe_env
 
 RESULTS = Path(__file__).parent / "results"
@@ -66,23 +66,6 @@ def cpu_seconds(pids: set[int]) -> float:
             continue
         total += int(fields[11]) + int(fields[12])
     return total / TICKS
-
-
-def descendants(pid: int) -> set[int]:
-    children: dict[int, list[int]] = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                ppid = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
-            except (OSError, IndexError, ValueError):
-                continue
-            children.setdefault(ppid, []).append(int(entry.name))
-    found, todo = set(), [pid]
-    while todo:
-        for child in children.get(todo.pop(), []):
-            found.add(child)
-            todo.append(child)
-    return found
 
 
 def timed(cfg: ARSConfig, pool, start: TrainState, iterations: int) -> dict[str, float]:

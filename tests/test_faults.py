@@ -21,6 +21,7 @@ from ars_dist.coordinator import Trainer
 from ars_dist.policy import LinearPolicy
 from ars_dist.pool import WorkerPool
 from ars_dist.rollout import LocalPool
+from rlcore.cluster import descendants
 from rlcore.pool import PoolError
 from tests.conftest import ROOT, TINY, run_cli
 
@@ -98,24 +99,6 @@ def test_a_crash_while_saving_keeps_the_previous_checkpoint(tmp_path, monkeypatc
     assert checkpoint.load(path)[0].iteration == 2
 
 
-def _descendants(pid: int) -> set[int]:
-    """PIDs of every process below pid (Ray's GCS, raylet and workers started by a driver)."""
-    children: dict[int, list[int]] = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                ppid = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
-            except (OSError, IndexError, ValueError):
-                continue
-            children.setdefault(ppid, []).append(int(entry.name))
-    found, todo = set(), [pid]
-    while todo:
-        for child in children.get(todo.pop(), []):
-            found.add(child)
-            todo.append(child)
-    return found
-
-
 def _lines(path: Path) -> list[str]:
     return path.read_text().splitlines() if path.exists() else []
 
@@ -154,9 +137,9 @@ def test_sigterm_stops_a_run_like_ctrl_c_and_leaves_no_ray_behind(tmp_path, tool
         started = time.monotonic()
         # Training has begun once metrics.csv has a row.
         while time.monotonic() - started < 120 and len(_lines(metrics)) < 2:
-            ray_processes |= _descendants(driver.pid)
+            ray_processes |= descendants(driver.pid)
             time.sleep(0.2)
-        ray_processes |= _descendants(driver.pid)
+        ray_processes |= descendants(driver.pid)
         driver.send_signal(signal.SIGTERM)
         _, stderr = driver.communicate(timeout=60)
         assert driver.returncode == 130, stderr
@@ -190,12 +173,12 @@ def test_a_killed_driver_resumes_bit_identically(tmp_path):
     started, ray_processes = time.monotonic(), set()
     try:
         while time.monotonic() - started < 120:
-            ray_processes |= _descendants(driver.pid)
+            ray_processes |= descendants(driver.pid)
             ck = run_dir / "checkpoint.npz"
             if ck.exists() and checkpoint.load(ck)[0].iteration >= 3:
                 break
             time.sleep(0.2)
-        ray_processes |= _descendants(driver.pid)
+        ray_processes |= descendants(driver.pid)
         driver.send_signal(signal.SIGKILL)
         driver.wait(30)
     finally:
