@@ -33,6 +33,7 @@ PHASE_KEYS = (
     "fall_penalty",
     "reward_clip",
     "reward_shift",
+    "action_cost",
 )
 
 
@@ -83,6 +84,11 @@ class ARSConfig:
         None, "training only: clip each step's reward to [-c, c]; null: no clip"
     )
     reward_shift: float = option(0.0, "training only: added to every step's reward (after clipping)")
+    action_cost: float = option(
+        0.0,
+        "training only: subtracted from every step's reward per unit of the action's L1 norm (after "
+        "clipping), on top of the env's own charge (BipedalWalker's: 0.028 per unit of torque)",
+    )
     eval_every: int = option(10, "cheap evaluation of the current policy every N iterations (0: never)")
     eval_episodes: int = option(10, "episodes of the cheap evaluation (unmodified reward)")
     solve_threshold: float = option(
@@ -190,7 +196,12 @@ class ARSConfig:
     @property
     def shaped(self) -> bool:
         """Whether training rewards differ from the environment's."""
-        return self.fall_penalty is not None or self.reward_clip is not None or self.reward_shift != 0.0
+        return (
+            self.fall_penalty is not None
+            or self.reward_clip is not None
+            or self.reward_shift != 0.0
+            or self.action_cost != 0.0
+        )
 
 
 FIELDS = {f.name: f for f in dataclasses.fields(ARSConfig)}
@@ -249,6 +260,7 @@ def _check_values(cfg: ARSConfig) -> None:
         cfg.reward_clip is None or cfg.reward_clip > 0,
         f"reward_clip: must be > 0 or null, got {cfg.reward_clip}",
     )
+    require(cfg.action_cost >= 0, f"action_cost: must be >= 0, got {cfg.action_cost}")
     require(cfg.eval_every >= 0, f"eval_every: must be >= 0, got {cfg.eval_every}")
     require(cfg.eval_episodes >= 1, f"eval_episodes: must be >= 1, got {cfg.eval_episodes}")
     require(

@@ -48,19 +48,23 @@ class RewardShaping:
     fall_penalty: float | None = None
     clip: float | None = None
     shift: float = 0.0
+    action_cost: float = 0.0
 
     @classmethod
     def from_config(cls, cfg: ARSConfig) -> RewardShaping | None:
         if not cfg.shaped:
             return None
-        return cls(cfg.fall_penalty, cfg.reward_clip, cfg.reward_shift)
+        return cls(cfg.fall_penalty, cfg.reward_clip, cfg.reward_shift, cfg.action_cost)
 
-    def __call__(self, reward: float, terminated: bool) -> float:
-        """A step's training reward: a fall gets fall_penalty (unclipped), other steps are clipped."""
+    def __call__(self, reward: float, terminated: bool, action: np.ndarray) -> float:
+        """A step's training reward: a fall gets fall_penalty (unclipped), other steps are clipped;
+        then the shift, and action_cost times the action's L1 norm off."""
         if self.fall_penalty is not None and terminated and reward == FALL_REWARD:
             reward = self.fall_penalty
         elif self.clip is not None:
             reward = min(max(reward, -self.clip), self.clip)
+        if self.action_cost:
+            reward -= self.action_cost * float(np.abs(action).sum())
         return reward + self.shift
 
 

@@ -171,7 +171,10 @@ def main(argv: list[str] | None = None) -> int:
 def _shaping(cfg: ARSConfig) -> str:
     if not cfg.shaped:
         return "none"
-    return f"fall_penalty={cfg.fall_penalty}, reward_clip={cfg.reward_clip}, reward_shift={cfg.reward_shift}"
+    return (
+        f"fall_penalty={cfg.fall_penalty}, reward_clip={cfg.reward_clip}, reward_shift={cfg.reward_shift}, "
+        f"action_cost={cfg.action_cost}"
+    )
 
 
 def summary_line(result: RunResult, run_dir: Path) -> str:

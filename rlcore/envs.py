@@ -107,13 +107,13 @@ def rollout(
     policy: Policy,
     seed: int,
     max_steps: int,
-    shaping: Callable[[float, bool], float] | None = None,
+    shaping: Callable[[float, bool, np.ndarray], float] | None = None,
     obs_buffer: np.ndarray | None = None,
 ) -> Episode:
     """Runs one episode of at most max_steps; fills obs_buffer[:steps] with the observations acted on.
 
     Args:
-        shaping: training only: maps (step reward, terminated) to the step's training reward.
+        shaping: training only: maps (step reward, terminated, action) to the step's training reward.
     """
     inner = env.unwrapped
     obs = fresh_reset(env, seed)
@@ -124,11 +124,12 @@ def rollout(
     while steps < max_steps:
         if obs_buffer is not None:
             obs_buffer[steps] = obs
-        obs, r_, terminated, truncated, _ = inner.step(policy.act(obs))
+        action = policy.act(obs)
+        obs, r_, terminated, truncated, _ = inner.step(action)
         r = float(r_)
         steps += 1
         reward += r
-        train_reward += shaping(r, terminated) if shaping is not None else r
+        train_reward += shaping(r, terminated, action) if shaping is not None else r
         if terminated or truncated:
             fell = terminated and r == FALL_REWARD
             break

@@ -26,7 +26,7 @@ TINY = {
 
 
 # TINY with training-only shaping, so the shaped path is inside every bit-identity check.
-TINY_SHAPED = {**TINY, "reward_clip": 1.0, "fall_penalty": -10.0}
+TINY_SHAPED = {**TINY, "reward_clip": 1.0, "fall_penalty": -10.0, "action_cost": 0.01}
 
 
 def train_tiny(pool, iterations: int = 3):

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
+import pytest
 
 from ars_dist.checkpoint import pretrained_path
 from ars_dist.config import from_json, load_config
@@ -47,3 +50,16 @@ def test_pretrained_solves_over_100_episodes_on_the_pool():
     done = run_cli("ars_dist.evaluate", "pretrained", "--episodes", "100", "--workers", "2")
     assert done.returncode == 0, done.stderr
     assert "100 episodes" in done.stdout and ": SOLVED" in done.stdout, done.stdout
+
+
+def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypatch):
+    """benchmarks/gait.py's account of a return: for the shipped walker, return + torque charge is
+    the course's progress term (130 / SCALE per unit, ~364), whatever the gait's speed."""
+    import benchmarks.gait as gait
+
+    monkeypatch.setattr(gait, "RESULTS", tmp_path)
+    assert gait.main(["pretrained", "--episodes", "3", "--seed", "5"]) == 0
+    [r] = json.loads((tmp_path / "gait.json").read_text())["results"]
+    assert r["falls"] == r["time_outs"] == 0
+    assert 355 < r["return_plus_charge"] < 370 and r["torque_charge"] > 20
+    assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)

@@ -48,9 +48,12 @@ def test_rollout_matches_the_wrapped_gymnasium_env():
 
 def test_reward_shaping_is_training_only():
     shaping = RewardShaping(fall_penalty=-5.0, clip=1.0, shift=-0.1)
-    assert shaping(-100.0, True) == pytest.approx(-5.1)  # the fall step gets fall_penalty, unclipped
-    assert shaping(-100.0, False) == pytest.approx(-1.1)
-    assert shaping(0.3, False) == pytest.approx(0.2)
+    still = np.zeros(4)
+    assert shaping(-100.0, True, still) == pytest.approx(-5.1)  # the fall step gets fall_penalty, unclipped
+    assert shaping(-100.0, False, still) == pytest.approx(-1.1)
+    assert shaping(0.3, False, still) == pytest.approx(0.2)
+    costly = RewardShaping(clip=1.0, action_cost=0.5)
+    assert costly(3.0, False, np.array([0.5, -1.0, 0.0, 0.25])) == pytest.approx(1.0 - 0.5 * 1.75)
     runner = DirectionRunner("BipedalWalker-v3")
     params = DirectionParams(np.zeros((4, 24)), np.zeros(24), np.ones(24), 0.03, True, 200, shaping)
     [res] = runner.run_directions(params, [(0, 1, 2)])

@@ -1,0 +1,101 @@
+"""Where a BipedalWalker-v3 policy's return goes: progress, the env's torque charge, time and falls.
+
+    python benchmarks/gait.py [SOURCE ...] [--episodes 20] [--seed 0]
+
+SOURCE is a checkpoint (.npz), a run dir (its answer) or ``pretrained`` (the default). Each
+policy runs the same fresh episodes (``distinct_seeds(--seed)``, gymnasium's own class and
+episode limit, the unmodified reward). BipedalWalker pays 130 / SCALE per unit of forward
+progress, ~364 for the whole course, and charges 0.00035 * 80 = 0.028 per unit of |torque| per
+joint and step (each action clipped to [-1, 1]); a fall ends the episode at -100. So for a walker
+that reaches the flag the return is ~364 minus its torque charge, and the charge, not the number
+of steps, is the margin between 300 and 310+: a walker that reaches the flag in 1500 steps at
+0.027 per step scores ~323. The script prints, per policy, the mean return, steps, the torque
+charge (per episode and per step), their sum (the progress term, less 5 x the hull angle), and
+the episodes that fell or ran out of time (1600 steps) before the flag. Writes
+``benchmarks/results/gait.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ars_dist.api import load_policy
+from rlcore.cli import OneLineParser, fail, positive_int
+from rlcore.config import ConfigError
+from rlcore.envs import make_env, rollout
+from rlcore.seeds import distinct_seeds
+
+RESULTS = Path(__file__).parent / "results"
+ENV_ID = "BipedalWalker-v3"
+TORQUE_CHARGE = 0.00035 * 80  # gymnasium's BipedalWalker: per unit of |a_i| per step
+
+
+class TorqueMeter:
+    """A rollout "shaping" that leaves the reward alone and adds up the env's torque charge."""
+
+    def __init__(self) -> None:
+        self.charge = 0.0
+
+    def __call__(self, reward: float, terminated: bool, action: np.ndarray) -> float:
+        self.charge += TORQUE_CHARGE * float(np.abs(np.clip(action, -1.0, 1.0)).sum())
+        return reward
+
+
+def gait(source: str, episode_seeds: np.ndarray) -> dict[str, float | str]:
+    """Mean return, steps, torque charge and their sum over the episodes; falls and time-outs."""
+    policy = load_policy(source)
+    env = make_env(ENV_ID)
+    limit = env.spec.max_episode_steps if env.spec and env.spec.max_episode_steps else 1600
+    rows = []
+    for seed in episode_seeds:
+        meter = TorqueMeter()
+        ep = rollout(env, policy, int(seed), limit, meter)
+        rows.append((ep.reward, ep.steps, meter.charge, ep.fell, not ep.fell and ep.steps >= limit))
+    env.close()
+    reward, steps, charge, fell, timed_out = (np.array(col, dtype=float) for col in zip(*rows, strict=True))
+    return {
+        "source": source,
+        "episodes": len(rows),
+        "return": float(reward.mean()),
+        "steps": float(steps.mean()),
+        "torque_charge": float(charge.mean()),
+        "torque_charge_per_step": float((charge / steps).mean()),
+        "return_plus_charge": float((reward + charge).mean()),
+        "falls": int(fell.sum()),
+        "time_outs": int(timed_out.sum()),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = OneLineParser(prog="python benchmarks/gait.py", description=__doc__.splitlines()[0])
+    p.add_argument("sources", nargs="*", default=["pretrained"], metavar="SOURCE", help="default: pretrained")
+    p.add_argument("--episodes", type=positive_int, default=20, metavar="N", help="episodes (default 20)")
+    p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the episode seeds (default 0)")
+    args = p.parse_args(argv)
+    if args.seed < 0:
+        return fail(f"--seed: must be >= 0, got {args.seed}")
+    episode_seeds = distinct_seeds(args.seed, args.episodes)
+    try:
+        results = [gait(source, episode_seeds) for source in args.sources]
+    except ConfigError as exc:
+        return fail(str(exc))
+    header = ("return", "steps", "torque", "/step", "sum")
+    print(f"{'source':40s} " + " ".join(f"{h:>7s}" for h in header) + " falls timeouts")
+    for r in results:
+        print(
+            f"{str(r['source'])[-40:]:40s} {r['return']:7.1f} {r['steps']:7.0f} {r['torque_charge']:7.1f} "
+            f"{r['torque_charge_per_step']:7.4f} {r['return_plus_charge']:7.1f} {r['falls']:5d} "
+            f"{r['time_outs']:8d}"
+        )
+    RESULTS.mkdir(exist_ok=True)
+    record = {"episodes": args.episodes, "seed": args.seed, "results": results}
+    (RESULTS / "gait.json").write_text(json.dumps(record, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
