@@ -107,9 +107,14 @@ class ARSConfig:
     stop_when_solved: bool = option(True, "stop training once the full check passes")
     restart_env_steps: int | None = option(
         None,
-        "restart a run whose first phase has not begun within this many env steps of its (re)start: "
-        "theta, statistics and phases back to iteration 0's (the zero policy or init); the iteration "
-        "count, and so every seed, goes on; null: never",
+        "restart a run whose phase restart_phase has not begun within this many env steps of its "
+        "(re)start: theta, statistics and phases back to iteration 0's (the zero policy or init); the "
+        "iteration count, and so every seed, goes on; null: never",
+    )
+    restart_phase: int = option(
+        1,
+        "the phase (1: the first of phases) a run must have begun within restart_env_steps; a later "
+        "one restarts an attempt that walks but plateaus below that phase's trigger",
     )
     max_restarts: int = option(3, "restarts a run may make (see restart_env_steps)")
     fast_env: bool = option(
@@ -220,6 +225,10 @@ def validate(cfg: ARSConfig) -> ARSConfig:
     require(
         cfg.restart_env_steps is None or bool(cfg.phases),
         "restart_env_steps: needs phases (a run restarts when its first phase has not begun)",
+    )
+    require(
+        1 <= cfg.restart_phase <= max(1, len(cfg.phases)),
+        f"restart_phase: must be in [1, {max(1, len(cfg.phases))}] (the phases), got {cfg.restart_phase}",
     )
     for k in range(len(cfg.phases)):
         try:

@@ -118,22 +118,30 @@ class Trainer:
         state.phase_starts = begun
 
     def restart_if_due(self) -> None:
-        """Restarts the run from its start when its first phase is overdue (``restart_env_steps``)."""
+        """Restarts the run from its start when phase ``restart_phase`` is overdue (``restart_env_steps``)."""
         cfg, state = self.cfg, self.state
-        if cfg.restart_env_steps is None or state.phase_starts or state.restarts >= cfg.max_restarts:
+        if cfg.restart_env_steps is None or state.restarts >= cfg.max_restarts:
+            return
+        if len(state.phase_starts) >= cfg.restart_phase:
             return
         if state.env_steps - state.restarted_at < cfg.restart_env_steps:
             return
         start = checkpoint.initial_state(cfg, *state.theta.shape)
         log.info(
-            "iteration %d: no phase began within %d env steps; restart %d of %d from the start",
+            "iteration %d: phase %d had not begun within %d env steps; restart %d of %d from the start",
             state.iteration,
+            cfg.restart_phase,
             cfg.restart_env_steps,
             state.restarts + 1,
             cfg.max_restarts,
         )
         self.state = dataclasses.replace(
-            state, theta=start.theta, obs=start.obs, restarts=state.restarts + 1, restarted_at=state.env_steps
+            state,
+            theta=start.theta,
+            obs=start.obs,
+            phase_starts=(),
+            restarts=state.restarts + 1,
+            restarted_at=state.env_steps,
         )
 
     def iterate(self) -> dict[str, Any]:

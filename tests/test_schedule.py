@@ -195,3 +195,33 @@ def test_a_run_without_a_walker_restarts_from_its_start_and_resumes_exactly(tmp_
 def test_restarts_need_a_phase_to_wait_for():
     with pytest.raises(ConfigError, match="restart_env_steps: needs phases"):
         from_mapping({"restart_env_steps": 1000})
+
+
+# Phase 1 begins at the first cheap evaluation (every 2 iterations); phase 2 never does, so with
+# restart_phase 2 the attempt restarts after 1500 env steps, once, phases and all.
+PLATEAU = {
+    **TINY_SHAPED,
+    "restart_env_steps": 1500,
+    "restart_phase": 2,
+    "max_restarts": 1,
+    "phases": [{"when_eval_above": -1e6, "step_size": 0.01}, {"when_eval_above": 1e6}],
+}
+
+
+def test_a_run_that_plateaus_below_a_later_phase_restarts_with_its_phases(tmp_path):
+    whole, _ = _train(from_mapping({**PLATEAU, "iterations": 9}), tmp_path / "whole")
+    rows = read_metrics(tmp_path / "whole" / "metrics.csv")
+    phases = [int(r["train/phase"]) for r in rows]
+    restarts = [int(r["train/restarts"]) for r in rows]
+    first = restarts.index(1)
+    assert phases[first] == 0 and 1 in phases[:first] and phases[-1] == 1  # phase 1 again after it
+    assert restarts[-1] == whole.state.restarts == 1 and len(whole.state.phase_starts) == 1
+
+    _train(from_mapping({**PLATEAU, "iterations": first}), tmp_path / "split")
+    state, cfg = checkpoint.load(tmp_path / "split" / "checkpoint.npz")
+    assert state.restarts == 1 and state.phase_starts == () and not state.theta.any()
+    resumed, _ = _train(from_mapping({"iterations": 9}, base=cfg), tmp_path / "split", state)
+    np.testing.assert_array_equal(resumed.state.theta, whole.state.theta)
+    assert resumed.state.phase_starts == whole.state.phase_starts
+    with pytest.raises(ConfigError, match=r"restart_phase: must be in \[1, 2\]"):
+        from_mapping({**PLATEAU, "restart_phase": 3})
