@@ -11,9 +11,10 @@ from ars_dist.checkpoint import pretrained_path
 from ars_dist.config import from_json, load_config
 from tests.conftest import run_cli
 
-# The bundled config that trained the shipped walker (seed 0): `first_default` until the
-# `default` of the "every seed walks" issue ships a walker of its own.
-TRAINED_BY = "first_default"
+# The shipped walker came from two CLI runs (docs/reproducing.md): `first_default` on seed 0,
+# then `last_mile --init pretrained --seed 300` from that walker, until the `default` of the
+# "every seed walks" issue ships a walker of its own.
+TRAINED_BY, TRAINED_SEED = "last_mile", 300
 
 
 def test_pretrained_is_plain_arrays_trained_by_a_bundled_config():
@@ -21,7 +22,8 @@ def test_pretrained_is_plain_arrays_trained_by_a_bundled_config():
     with np.load(path, allow_pickle=False) as ck:
         assert ck["theta"].shape == (4, 24) and ck["obs_mean"].shape == ck["obs_std"].shape == (24,)
         stored = str(ck["config"])
-    bundled, trained_with = load_config(TRAINED_BY), from_json(stored)
+    bundled, trained_with = load_config(TRAINED_BY, {"seed": TRAINED_SEED}), from_json(stored)
+    assert str(trained_with.init).endswith("ars_dist/pretrained/BipedalWalker-v3.npz")  # --init pretrained
     # Everything that shapes theta is that config's (iterations and logging may differ).
     for key in (
         "num_directions",
