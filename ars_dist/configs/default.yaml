@@ -8,9 +8,10 @@
 # and a floor of 0.3 on the observation std so the lidar weights are not amplified ~27x.
 # When the cheap 10-episode evaluation first shows a walker (mean >= 100), phase 1 trains on
 # the unmodified reward (a fall costs -100 again) with 32 directions, a smaller step and noise,
-# and 1000-step training episodes, which pay for covering ground fast: a walker scores 310 only
-# with a gait that finishes in ~1000 steps. From an evaluation of 300, phase 2 trains on
-# full-length episodes with a fall at -10, which lifted the last mile past 310 in calibration.
+# and 1000-step training episodes, which pay for covering ground fast. From an evaluation of
+# 300, phase 2 trains on full-length episodes with a fall at -10: a walker that reaches the flag
+# scores ~364 less the env's torque charge, and these episodes let it lower that charge, which
+# lifted the last mile past 310 in calibration (benchmarks/gait.py shows the account).
 # A run that has not begun to walk within 3 M env steps restarts (deterministically) from zero.
 num_directions: 16
 top_directions: 8
