@@ -1,0 +1,12 @@
+obs_std_floor: 0.1
+check_mean: 310
+check_max_falls: 0.02
+iterations: 1000
+max_env_steps: 3000000
+tensorboard: false
+num_directions: 32
+step_size: 0.02
+noise_std: 0.03
+top_directions: 16
+fall_penalty: -10.0
+action_cost: 0.028
