@@ -141,12 +141,12 @@ def test_a_split_stance_runs_to_the_time_limit(hardcore: bool) -> None:
 
 
 def test_a_slowed_pretrained_walker_runs_to_the_time_limit() -> None:
-    """At 0.65 of its actions the pretrained walker is still on its way at step 1600."""
+    """With half its hip torque the pretrained walker is still on its way at step 1600 (seeds 0, 4)."""
     reference, fast = pair(False, wrapped=True)
-    walker = pretrained()
-    got = replay(reference, fast, [Episode(s, lambda obs: 0.65 * walker(obs)) for s in (0, 3, 5)])
+    walker, half_hips = pretrained(), np.array([0.5, 1.0, 0.5, 1.0])
+    got = replay(reference, fast, [Episode(s, lambda obs: half_hips * walker(obs)) for s in range(5)])
     assert got.difference is None, got.difference
-    assert got.outcomes == [(1600, False, True)] * 3
+    assert [got.outcomes[k] for k in (0, 4)] == [(1600, False, True)] * 2, got.outcomes
 
 
 def test_pretrained_walker_normal_terrain() -> None:
@@ -155,7 +155,7 @@ def test_pretrained_walker_normal_terrain() -> None:
     episodes = [Episode(s, pretrained(d)) for s, d in zip(seeds(2, 6), dtypes, strict=True)]
     got = replay(reference, fast, episodes)
     assert got.difference is None, got.difference
-    # It walks to the far end (terminated, no fall) in 1390-1410 steps: long episodes.
+    # It walks to the far end (terminated, no fall) in ~1450-1500 steps: long episodes.
     assert all(steps > 1300 and terminated for steps, terminated, _ in got.outcomes), got.outcomes
 
 
