@@ -96,8 +96,10 @@ def train(
         trainer.restart_if_due()
         trainer.state.wall_seconds += time.perf_counter() - started
         row["wall_seconds"] = trainer.state.wall_seconds
-        checkpoint.save(run_dir / "checkpoint.npz", trainer.state, cfg)
+        # The row first: a stop between the two leaves a row after the checkpoint, which resume
+        # drops and writes again; the other order could leave a checkpoint without its row.
         metrics.write(row)
+        checkpoint.save(run_dir / "checkpoint.npz", trainer.state, cfg)
         if on_iteration is not None:
             on_iteration(row)
     return finish(trainer, run_dir)
