@@ -54,7 +54,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--init",
         metavar="CHECKPOINT",
-        help="start a new run from a checkpoint's theta and statistics (.npz, run dir or 'pretrained')",
+        help="start a new run from a checkpoint's theta and statistics (.npz, run dir or 'pretrained'); "
+        "'zero': the zero policy, even where the config names a checkpoint",
     )
     p.add_argument(
         "--out", type=Path, metavar="DIR", help="run directory (default runs/{env}__ars__{seed}__{time})"
@@ -107,7 +108,8 @@ def prepare(args: argparse.Namespace) -> tuple[ARSConfig, TrainState | None, Pat
         budget = {"iterations": args.iterations, "max_env_steps": args.max_env_steps}
         cfg = from_mapping({k: v for k, v in budget.items() if v is not None}, base=cfg, source="flags")
         return cfg, state, args.resume
-    init = args.init and str(checkpoint.resolve(args.init).resolve())  # recorded as an absolute file
+    zero = args.init == "zero"
+    init = None if zero else args.init and str(checkpoint.resolve(args.init).resolve())  # an absolute file
     flags = {
         "iterations": args.iterations,
         "max_env_steps": args.max_env_steps,
@@ -115,6 +117,8 @@ def prepare(args: argparse.Namespace) -> tuple[ARSConfig, TrainState | None, Pat
         "init": init,
     }
     cfg = load_config(args.config, flags)
+    if zero:  # the flags' None means "the config's"; zero means none at all
+        cfg = from_mapping({"init": None}, base=cfg, source="flags")
     return cfg, None, new_run_dir(cfg, args.out)
 
 

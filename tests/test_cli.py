@@ -154,3 +154,14 @@ def test_evaluate_bad_input(full_run, tmp_path, target, extra, message):
     done = run_cli("ars_dist.evaluate", target.format(tmp=tmp_path, run=full_run), *extra, cwd=tmp_path)
     lines = done.stderr.strip().splitlines()
     assert done.returncode == 2 and len(lines) == 1 and message in lines[0], done.stderr
+
+
+def test_init_zero_starts_from_the_zero_policy_where_the_config_names_a_checkpoint(tmp_path, tiny_config):
+    from ars_dist import run
+
+    config = str(tiny_config(init="pretrained"))
+    named, _, _ = run.prepare(run.parser().parse_args(["--config", config, "--out", str(tmp_path / "a")]))
+    assert named.init == "pretrained"
+    args = run.parser().parse_args(["--config", config, "--init", "zero", "--out", str(tmp_path / "b")])
+    cfg, state, _ = run.prepare(args)
+    assert cfg.init is None and state is None
