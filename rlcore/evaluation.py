@@ -22,6 +22,7 @@ class EpisodeResult(NamedTuple):
     reward: float
     steps: int
     fell: bool
+    finished: bool = False  # ended by the env before its limit without a fall: the end of the course
 
 
 class EpisodePool(Protocol):
@@ -49,7 +50,8 @@ class EpisodeRunner:
         results = []
         for seed in seeds:
             ep = rollout(self.env, policy, seed, self.info.max_episode_steps)
-            results.append(EpisodeResult(int(seed), ep.reward, ep.steps, ep.fell))
+            finished = not ep.fell and ep.steps < self.info.max_episode_steps
+            results.append(EpisodeResult(int(seed), ep.reward, ep.steps, ep.fell, finished))
         return results
 
     def close(self) -> None:
@@ -92,6 +94,10 @@ class EvalSummary:
         return float(np.mean([e.fell for e in self.episodes]))
 
     @property
+    def finished_fraction(self) -> float:
+        return float(np.mean([e.finished for e in self.episodes]))
+
+    @property
     def positive_fraction(self) -> float:
         return float(np.mean(self.returns > 0))
 
@@ -102,7 +108,8 @@ class EvalSummary:
 
     def to_record(self, **extra: Any) -> dict[str, Any]:
         """A JSON-ready record: extra fields, the statistics and every episode (seed, reward, steps, fell)."""
-        stats = ("mean", "std", "min", "max", "fall_fraction", "positive_fraction", "steps_mean", "solved")
+        stats = ("mean", "std", "min", "max", "fall_fraction", "finished_fraction", "positive_fraction")
+        stats += ("steps_mean", "solved")
         return {
             **extra,
             **{k: getattr(self, k) for k in stats},
@@ -121,8 +128,10 @@ def report(summary: EvalSummary, path: Path) -> str:
     """One line: the statistics of an evaluation of the policy at path, and the verdict."""
     verdict = "SOLVED" if summary.solved else "not solved"
     need = "" if len(summary.episodes) >= 100 else " (the verdict needs >= 100 episodes)"
+    # Only envs with an end to reach (BipedalWalker's course) have finished episodes.
+    finished = f", reached the end {summary.finished_fraction:.0%}" if summary.finished_fraction else ""
     return (
         f"{path}: {len(summary.episodes)} episodes, mean {summary.mean:.1f}, std {summary.std:.1f}, "
-        f"min {summary.min:.1f}, max {summary.max:.1f}, falls {summary.fall_fraction:.0%}, "
+        f"min {summary.min:.1f}, max {summary.max:.1f}, falls {summary.fall_fraction:.0%}{finished}, "
         f"mean length {summary.steps_mean:.0f} steps: {verdict}{need}"
     )

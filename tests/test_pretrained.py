@@ -65,3 +65,18 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert r["falls"] == r["time_outs"] == 0
     assert 355 < r["return_plus_charge"] < 370 and r["torque_charge"] > 20
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
+
+
+@pytest.mark.parametrize(("env_id", "finished"), [("BipedalWalker-v3", True), ("BipedalWalkerHardcore-v3", False)])
+def test_an_episode_that_reaches_the_end_of_the_course_counts_as_finished(env_id, finished):
+    """The normal course's walker reaches its end; on Hardcore it falls at the first obstacles."""
+    from ars_dist.checkpoint import load_policy
+    from rlcore.evaluation import EpisodeRunner, EvalSummary, report
+
+    policy, _, _ = load_policy(pretrained_path(), env_id)
+    runner = EpisodeRunner(env_id)
+    summary = EvalSummary(tuple(runner.run_episodes(policy, [11, 12])))
+    runner.close()
+    assert [e.finished for e in summary.episodes] == [finished] * 2
+    assert all(e.fell != finished for e in summary.episodes)
+    assert ("reached the end 100%" in report(summary, pretrained_path())) == finished
