@@ -67,7 +67,9 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
 
 
-@pytest.mark.parametrize(("env_id", "finished"), [("BipedalWalker-v3", True), ("BipedalWalkerHardcore-v3", False)])
+@pytest.mark.parametrize(
+    ("env_id", "finished"), [("BipedalWalker-v3", True), ("BipedalWalkerHardcore-v3", False)]
+)
 def test_an_episode_that_reaches_the_end_of_the_course_counts_as_finished(env_id, finished):
     """The normal course's walker reaches its end; on Hardcore it falls at the first obstacles."""
     from ars_dist.checkpoint import load_policy
