@@ -11,7 +11,9 @@ iteration each, and takes env steps/s of both; efficiency is ``ours / (W * local
 reports, per iteration, the tail (how long the first worker to run out of tasks waits for the
 last) and the coordinator's time outside rollouts; then Ray's cost per task (empty tasks) and
 the share of the machine's CPU that Ray's own processes (everything the driver started except
-the rollout workers) took during the pool's iterations. Medians over repeats; results go to
+the rollout workers) took during the pool's iterations. Each repeat also runs the same
+iterations in W plain processes side by side (no Ray, no driver): their steps/s over W x one
+process is the machine's own ceiling, set beside Ray's. Medians over repeats; results go to
 ``benchmarks/results/throughput.json``. Measure on an otherwise idle machine: Ray runs its
 workers at nice 15, so any other process takes their CPU first.
 """
@@ -20,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import os
 import platform
 import statistics
@@ -91,6 +94,31 @@ def timed(cfg: ARSConfig, pool, start: TrainState, iterations: int) -> dict[str,
     }
 
 
+def _side_by_side(name: str, iterations: int, barrier, results) -> None:
+    """One of W plain processes (no Ray) that run a regime's iterations at the same moment."""
+    cfg, start = regime(name)
+    local = LocalPool(cfg.env_id)
+    barrier.wait()
+    results.put(timed(cfg, local, start, iterations))
+    local.close()
+
+
+def plain_processes(name: str, workers: int, iterations: int) -> float:
+    """Env steps/s of W plain processes running the same iterations side by side: the machine's
+    own ceiling for W Ray workers (shared caches, memory bandwidth, the scheduler)."""
+    ctx = multiprocessing.get_context("spawn")
+    barrier, results = ctx.Barrier(workers), ctx.Queue()
+    procs = [
+        ctx.Process(target=_side_by_side, args=(name, iterations, barrier, results)) for _ in range(workers)
+    ]
+    for proc in procs:
+        proc.start()
+    runs = [results.get() for _ in procs]
+    for proc in procs:
+        proc.join()
+    return sum(r["steps"] for r in runs) / max(r["seconds"] for r in runs)
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--workers", type=int, default=2)
@@ -116,7 +144,8 @@ def main() -> None:
             ours = timed(cfg, pool, start, args.iterations)
             ray_cpu = (cpu_seconds(ray_processes) - cpu0) / (time.perf_counter() - wall0)
             assert ours["steps"] == ours_local["steps"], "the same iterations must run the same episodes"
-            measures.append((ours_local, ours, ray_cpu))
+            plain = plain_processes(name, args.workers, args.iterations)
+            measures.append((ours_local, ours, ray_cpu, plain))
         pool.close()
         local.close()
 
@@ -132,6 +161,11 @@ def main() -> None:
             "efficiency": statistics.median(
                 m[1]["steps_per_s"] / (args.workers * m[0]["steps_per_s"]) for m in measures
             ),
+            "plain_processes_steps_per_s": statistics.median(m[3] for m in measures),
+            "machine_ceiling": statistics.median(
+                m[3] / (args.workers * m[0]["steps_per_s"]) for m in measures
+            ),
+            "of_ceiling": statistics.median(m[1]["steps_per_s"] / m[3] for m in measures),
             "seconds_per_iteration": med("seconds", 1) / args.iterations,
             "tail_ms_per_iteration": med("tail_ms", 1),
             "coordinator_ms_per_iteration": med("coordinator_ms", 1),
@@ -140,7 +174,8 @@ def main() -> None:
         rows.append(row)
         print(
             f"{name}: efficiency {row['efficiency']:.2f} ({row['ray_steps_per_s']:.0f} vs "
-            f"{args.workers} x {row['local_steps_per_s']:.0f} steps/s)",
+            f"{args.workers} x {row['local_steps_per_s']:.0f} steps/s); {args.workers} plain processes "
+            f"{row['machine_ceiling']:.2f}, ours {row['of_ceiling']:.2f} of that",
             flush=True,
         )
     pool = WorkerPool(args.workers, "BipedalWalker-v3")
@@ -155,15 +190,18 @@ def main() -> None:
         f"({args.iterations} iterations, {args.repeats} repeats, medians)\n"
     )
     print(
-        "| regime | h | mean episode (steps) | one process steps/s | Ray steps/s | efficiency | s/iteration "
+        "| regime | h | mean episode (steps) | one process steps/s | Ray steps/s | efficiency "
+        f"| {args.workers} plain processes: steps/s, efficiency | Ray / plain processes | s/iteration "
         "| tail ms/iteration | coordinator ms/iteration | Ray's own processes, share of CPU |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(
             f"| {r['regime']} | {r['num_directions']} | {r['mean_episode_steps']:.0f} "
             f"| {r['local_steps_per_s']:.0f} "
-            f"| {r['ray_steps_per_s']:.0f} | {r['efficiency']:.2f} | {r['seconds_per_iteration']:.3f} "
+            f"| {r['ray_steps_per_s']:.0f} | {r['efficiency']:.2f} "
+            f"| {r['plain_processes_steps_per_s']:.0f}, {r['machine_ceiling']:.2f} | {r['of_ceiling']:.2f} "
+            f"| {r['seconds_per_iteration']:.3f} "
             f"| {r['tail_ms_per_iteration']:.1f} | {r['coordinator_ms_per_iteration']:.1f} "
             f"| {r['ray_processes_cpu_share']:.1%} |"
         )
