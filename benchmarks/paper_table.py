@@ -4,7 +4,9 @@
 
 Each row runs through our real CLI as a subprocess: the three naive policies through
 ``baselines.run``, Deep Q through ``dqn.run`` (one actor, as in the study: serial), and the
-three ARS runs through ``ars_dist.run --config paper_alpha{alpha}`` on W rollout workers.
+three ARS runs through ``ars_dist.run --config paper_alpha{alpha}`` on W rollout workers, then
+the same three as the study's code most likely ran them (``paper_code_alpha{alpha}``, the
+training reward clipped to [-1, 1]; ``benchmarks/study_readings.py`` runs all their experiments).
 ``--scale 0.1`` runs a tenth of each row's episodes (ARS: iterations) for a quick look; the
 table says so. An ARS run stops early once its 100-episode check passes, as the study's did.
 
@@ -57,6 +59,10 @@ ROWS = [
     Row("ars0.001", "ARS alpha=0.001", "ars", 1500, 1212, "paper_alpha0.001"),
     Row("ars0.02", "ARS alpha=0.02", "ars", 1500, 8428, "paper_alpha0.02"),
     Row("ars0.06", "ARS alpha=0.06", "ars", 1500, 6864, "paper_alpha0.06"),
+    # The same three runs as the study's code most likely ran them (training reward clipped).
+    Row("code0.001", "ARS alpha=0.001, clipped", "ars", 1500, 1212, "paper_code_alpha0.001"),
+    Row("code0.02", "ARS alpha=0.02, clipped", "ars", 1500, 8428, "paper_code_alpha0.02"),
+    Row("code0.06", "ARS alpha=0.06, clipped", "ars", 1500, 6864, "paper_code_alpha0.06"),
 ]
 
 

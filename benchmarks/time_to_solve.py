@@ -84,25 +84,26 @@ def table(record: dict) -> str:
 
 
 def sweep_command(args: argparse.Namespace) -> list[str]:
-    """The sweep to run: a new one, or --resume of OUT when it holds this very sweep."""
+    """The sweep to run: a new one, or --resume of OUT when it holds this very sweep.
+
+    args: config (a name, or a list of them), seeds, workers_per_trial, out, and the per-trial
+    budget: max_env_steps and/or iterations (either may be None or absent).
+    """
+    configs = [args.config] if isinstance(args.config, str) else list(args.config)
+    budget = {k: getattr(args, k, None) for k in ("max_env_steps", "iterations")}
+    budget = {k: v for k, v in budget.items() if v is not None}
     spec_path = args.out / "sweep.json"
     if not spec_path.exists():
-        flags = ["--config", args.config, "--seeds", *map(str, args.seeds)]
-        flags += [
-            "--workers-per-trial",
-            str(args.workers_per_trial),
-            "--max-env-steps",
-            str(args.max_env_steps),
-        ]
+        flags = ["--config", *configs, "--seeds", *map(str, args.seeds)]
+        flags += ["--workers-per-trial", str(args.workers_per_trial)]
+        for key, value in budget.items():
+            flags += ["--" + key.replace("_", "-"), str(value)]
         return [*flags, "--out", str(args.out)]
     spec = json.loads(spec_path.read_text())
     planned = sorted(t["seed"] for t in spec["trials"])
-    budget = {t["values"]["max_env_steps"] for t in spec["trials"]}
-    if (planned, budget, spec["workers_per_trial"]) != (
-        sorted(args.seeds),
-        {args.max_env_steps},
-        args.workers_per_trial,
-    ):
+    wanted = sorted(s for _ in configs for s in args.seeds)
+    same_budget = all({t["values"][k] for t in spec["trials"]} == {v} for k, v in budget.items())
+    if (planned, same_budget, spec["workers_per_trial"]) != (wanted, True, args.workers_per_trial):
         sys.exit(f"error: --out: {args.out} holds another sweep (seeds {planned}); choose another --out")
     return ["--resume", str(args.out)]
 
