@@ -74,3 +74,23 @@ def test_hopper_on_1_and_2_workers_is_bit_identical_to_in_process(local_ray, wor
     assert np.array_equal(state.theta, reference.theta) and np.any(state.theta != 0)
     assert np.array_equal(state.obs.mean, reference.obs.mean)
     assert (state.env_steps, state.iteration) == (reference.env_steps, reference.iteration)
+
+
+def test_a_mujoco_video_keeps_the_runner_in_view_at_about_17_frames_a_second(tmp_path):
+    from PIL import Image, ImageSequence
+
+    from rlcore.video import _follow, record_video
+
+    env = make_env(ENV, render_mode="rgb_array")
+    env.reset(seed=0)
+    env.render()  # the viewer exists from the first frame on
+    for _ in range(50):
+        env.step(np.ones(3))
+    _follow(env)
+    inner = env.unwrapped
+    assert np.allclose(inner.mujoco_renderer.viewer.cam.lookat, inner.data.xpos[1])  # the torso
+    env.close()
+    total, steps = record_video(_policy(3), ENV, 7, tmp_path / "hop.gif")
+    with Image.open(tmp_path / "hop.gif") as gif:
+        frames = sum(1 for _ in ImageSequence.Iterator(gif))
+    assert frames == len(range(0, steps + 1, 8))  # Hopper renders at 125 fps: every 8th frame
