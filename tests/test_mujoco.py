@@ -90,7 +90,7 @@ def test_a_mujoco_video_keeps_the_runner_in_view_at_about_17_frames_a_second(tmp
     inner = env.unwrapped
     assert np.allclose(inner.mujoco_renderer.viewer.cam.lookat, inner.data.xpos[1])  # the torso
     env.close()
-    total, steps = record_video(_policy(3), ENV, 7, tmp_path / "hop.gif")
+    _, steps = record_video(_policy(3), ENV, 7, tmp_path / "hop.gif")
     with Image.open(tmp_path / "hop.gif") as gif:
         frames = sum(1 for _ in ImageSequence.Iterator(gif))
     assert frames == len(range(0, steps + 1, 8))  # Hopper renders at 125 fps: every 8th frame
