@@ -1,6 +1,6 @@
 """Where a BipedalWalker-v3 policy's return goes: progress, the env's torque charge, time and falls.
 
-    python benchmarks/gait.py [SOURCE ...] [--episodes 20] [--seed 0]
+    python benchmarks/gait.py [SOURCE ...] [--episodes 20] [--seed 0] [--env BipedalWalkerHardcore-v3]
 
 SOURCE is a checkpoint (.npz), a run dir (its answer) or ``pretrained`` (the default). Each
 policy runs the same fresh episodes (``distinct_seeds(--seed)``, gymnasium's own class and
@@ -11,8 +11,10 @@ that reaches the flag the return is ~364 minus its torque charge, and the charge
 of steps, is the margin between 300 and 310+: a walker that reaches the flag in 1500 steps at
 0.027 per step scores ~323. The script prints, per policy, the mean return, steps, the torque
 charge (per episode and per step), their sum (the progress term, less 5 x the hull angle), and
-the episodes that fell or ran out of time (1600 steps) before the flag. Writes
-``benchmarks/results/gait.json``.
+the episodes that fell or ran out of time (1600 steps) before the flag, and how far along the
+course the episodes ended (0: the start, 1: the flag). ``--env BipedalWalkerHardcore-v3`` runs
+the same account on the Hardcore course (2000 steps). Writes ``benchmarks/results/gait.json``
+(``gait_{ENV}.json`` for another env).
 """
 
 from __future__ import annotations
@@ -45,18 +47,30 @@ class TorqueMeter:
         return reward
 
 
-def gait(source: str, episode_seeds: np.ndarray) -> dict[str, float | str]:
-    """Mean return, steps, torque charge and their sum over the episodes; falls and time-outs."""
+def course_share(env) -> float:
+    """How far along the course the walker's hull is: 0 at the start, 1 at the flag."""
+    from gymnasium.envs.box2d import bipedal_walker as bw
+
+    start = bw.TERRAIN_STEP * bw.TERRAIN_STARTPAD / 2
+    end = (bw.TERRAIN_LENGTH - bw.TERRAIN_GRASS) * bw.TERRAIN_STEP
+    return (env.unwrapped.hull.position.x - start) / (end - start)
+
+
+def gait(source: str, episode_seeds: np.ndarray, env_id: str = ENV_ID) -> dict[str, float | str]:
+    """Mean return, steps, torque charge and their sum over the episodes; falls, time-outs, course."""
     policy = load_policy(source)
-    env = make_env(ENV_ID)
+    env = make_env(env_id)
     limit = env.spec.max_episode_steps if env.spec and env.spec.max_episode_steps else 1600
     rows = []
     for seed in episode_seeds:
         meter = TorqueMeter()
         ep = rollout(env, policy, int(seed), limit, meter)
-        rows.append((ep.reward, ep.steps, meter.charge, ep.fell, not ep.fell and ep.steps >= limit))
+        timed_out = not ep.fell and ep.steps >= limit
+        rows.append((ep.reward, ep.steps, meter.charge, ep.fell, timed_out, course_share(env)))
     env.close()
-    reward, steps, charge, fell, timed_out = (np.array(col, dtype=float) for col in zip(*rows, strict=True))
+    reward, steps, charge, fell, timed_out, course = (
+        np.array(col, dtype=float) for col in zip(*rows, strict=True)
+    )
     return {
         "source": source,
         "episodes": len(rows),
@@ -67,6 +81,8 @@ def gait(source: str, episode_seeds: np.ndarray) -> dict[str, float | str]:
         "return_plus_charge": float((reward + charge).mean()),
         "falls": int(fell.sum()),
         "time_outs": int(timed_out.sum()),
+        "course_reached": float(course.mean()),
+        "course_reached_min": float(course.min()),
     }
 
 
@@ -75,25 +91,29 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("sources", nargs="*", default=["pretrained"], metavar="SOURCE", help="default: pretrained")
     p.add_argument("--episodes", type=positive_int, default=20, metavar="N", help="episodes (default 20)")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the episode seeds (default 0)")
+    p.add_argument("--env", default=ENV_ID, help=f"a BipedalWalker env id (default {ENV_ID})")
     args = p.parse_args(argv)
+    if not args.env.startswith("BipedalWalker"):
+        return fail(f"--env: the account is BipedalWalker's, got {args.env}")
     if args.seed < 0:
         return fail(f"--seed: must be >= 0, got {args.seed}")
     episode_seeds = distinct_seeds(args.seed, args.episodes)
     try:
-        results = [gait(source, episode_seeds) for source in args.sources]
+        results = [gait(source, episode_seeds, args.env) for source in args.sources]
     except ConfigError as exc:
         return fail(str(exc))
     header = ("return", "steps", "torque", "/step", "sum")
-    print(f"{'source':40s} " + " ".join(f"{h:>7s}" for h in header) + " falls timeouts")
+    print(f"{'source':40s} " + " ".join(f"{h:>7s}" for h in header) + " falls timeouts course")
     for r in results:
         print(
             f"{str(r['source'])[-40:]:40s} {r['return']:7.1f} {r['steps']:7.0f} {r['torque_charge']:7.1f} "
             f"{r['torque_charge_per_step']:7.4f} {r['return_plus_charge']:7.1f} {r['falls']:5d} "
-            f"{r['time_outs']:8d}"
+            f"{r['time_outs']:8d} {r['course_reached']:6.2f}"
         )
     RESULTS.mkdir(exist_ok=True)
-    record = {"episodes": args.episodes, "seed": args.seed, "results": results}
-    (RESULTS / "gait.json").write_text(json.dumps(record, indent=1) + "\n")
+    record = {"env_id": args.env, "episodes": args.episodes, "seed": args.seed, "results": results}
+    name = "gait.json" if args.env == ENV_ID else f"gait_{args.env}.json"
+    (RESULTS / name).write_text(json.dumps(record, indent=1) + "\n")
     return 0
 
 

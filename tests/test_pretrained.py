@@ -65,6 +65,17 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert r["falls"] == r["time_outs"] == 0
     assert 355 < r["return_plus_charge"] < 370 and r["torque_charge"] > 20
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
+    assert r["course_reached_min"] > 0.99  # at the flag
+
+
+def test_the_account_on_hardcore_shows_where_the_walker_falls(tmp_path, monkeypatch):
+    import benchmarks.gait as gait
+
+    monkeypatch.setattr(gait, "RESULTS", tmp_path)
+    assert gait.main(["pretrained", "--episodes", "2", "--env", "BipedalWalkerHardcore-v3"]) == 0
+    [r] = json.loads((tmp_path / "gait_BipedalWalkerHardcore-v3.json").read_text())["results"]
+    assert r["falls"] == 2 and 0 < r["course_reached"] < 0.5  # at one of the first obstacles
+    assert gait.main(["pretrained", "--env", "Hopper-v5"]) == 2
 
 
 @pytest.mark.parametrize(
