@@ -107,7 +107,7 @@ class EvalSummary:
         return len(self.episodes) >= 100 and self.mean >= self.threshold
 
     def to_record(self, **extra: Any) -> dict[str, Any]:
-        """A JSON-ready record: extra fields, the statistics and every episode (seed, reward, steps, fell)."""
+        """A JSON-ready record: extra fields, the statistics and every episode (its fields above)."""
         stats = ("mean", "std", "min", "max", "fall_fraction", "finished_fraction", "positive_fraction")
         stats += ("steps_mean", "solved")
         return {

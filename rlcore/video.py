@@ -42,7 +42,7 @@ def record_video(policy: Policy, env_id: str, seed: int, path: Path) -> tuple[fl
     fps = env.metadata.get("render_fps", 50)
     if path.suffix.lower() == ".gif":
         # ~17 frames per second of the env's time at half size (BipedalWalker's 50 fps: every 3rd
-        # frame; MuJoCo's 125: every 8th) keeps a 1600-step walk to a few MB.
+        # frame; Hopper's 125: every 8th) keeps a 1600-step walk to a few MB.
         every = max(1, round(3 * fps / 50))
         small: list[Any] = [np.asarray(f)[::2, ::2] for f in frames[::every]]
         imageio.mimsave(path, small, duration=1000 * every / fps, loop=0)
