@@ -108,8 +108,10 @@ class EvalSummary:
 
     def to_record(self, **extra: Any) -> dict[str, Any]:
         """A JSON-ready record: extra fields, the statistics and every episode (its fields above)."""
-        stats = ("mean", "std", "min", "max", "fall_fraction", "finished_fraction", "positive_fraction")
-        stats += ("steps_mean", "solved")
+        stats = (
+            *("mean", "std", "min", "max", "fall_fraction", "finished_fraction"),
+            *("positive_fraction", "steps_mean", "solved"),
+        )
         return {
             **extra,
             **{k: getattr(self, k) for k in stats},
