@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from ars_dist.update import FITNESS_CHOICES
 from rlcore.config import ConfigError, ConfigKind, check_type, option, require
 from rlcore.envs import MIRRORS, mirror, reward_threshold
 
@@ -31,6 +32,7 @@ PHASE_KEYS = (
     "noise_std",
     "top_directions",
     "sigma_rewards",
+    "fitness",
     "step_size_decay",
     "noise_std_decay",
     "max_episode_steps",
@@ -81,6 +83,12 @@ class ARSConfig:
         "all",
         "rewards whose std normalizes the step: 'all' 2h (the study), 'top' the 2b selected "
         "(Mania et al.), 'none' (basic random search, no normalization)",
+    )
+    fitness: str = option(
+        "returns",
+        "what the update weighs directions by: 'returns' (the paper) or 'ranks', the centered ranks of "
+        "the iteration's 2h returns (Salimans et al.'s fitness shaping: a fall's -100 counts as one "
+        "worst return, not as a hundred points)",
     )
     step_size_decay: float = option(1.0, "alpha at iteration i is step_size * step_size_decay**i")
     noise_std_decay: float = option(1.0, "v at iteration i is noise_std * noise_std_decay**i")
@@ -308,6 +316,10 @@ def _check_values(cfg: ARSConfig) -> None:
     require(
         cfg.sigma_rewards in SIGMA_CHOICES,
         f"sigma_rewards: must be one of {', '.join(SIGMA_CHOICES)}, got {cfg.sigma_rewards!r}",
+    )
+    require(
+        cfg.fitness in FITNESS_CHOICES,
+        f"fitness: must be one of {', '.join(FITNESS_CHOICES)}, got {cfg.fitness!r}",
     )
     for name in ("step_size_decay", "noise_std_decay"):
         value = getattr(cfg, name)

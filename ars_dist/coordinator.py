@@ -196,7 +196,9 @@ class Trainer:
         r_plus = np.array([r.r_plus for r in results])
         r_minus = np.array([r.r_minus for r in results])
         deltas = directions(direction_seeds, self.state.theta.shape, self.mirror)
-        step = ars_step(self.state.theta, deltas, r_plus, r_minus, step_size, cfg.top, cfg.sigma_rewards)
+        step = ars_step(
+            self.state.theta, deltas, r_plus, r_minus, step_size, cfg.top, cfg.sigma_rewards, cfg.fitness
+        )
         if step.skipped:
             log.warning("iteration %d: all %d rewards equal (sigma = 0), update skipped", i, 2 * len(results))
         if not np.isfinite(step.theta).all():

@@ -152,12 +152,13 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with ray_pool(args.address, args.workers, cfg.env_id, WorkerPool, **options) as (pool, where):
             log.info(
-                "run dir %s; %d workers on %s; training reward shaping: %s%s",
+                "run dir %s; %d workers on %s; training reward shaping: %s%s%s",
                 run_dir,
                 args.workers,
                 where,
                 _shaping(cfg),
                 "; policy held symmetric under the env's leg swap (mirror)" if cfg.mirror else "",
+                "; the update weighs the returns' centered ranks (fitness)" if cfg.fitness == "ranks" else "",
             )
             with _progress(cfg, state, args.no_progress) as on_iteration:
                 result = train_in(run_dir, cfg, pool, state, on_iteration)

@@ -1,5 +1,6 @@
 """The ARS update step (the study's Algorithm 2; Mania et al. 2018, Algorithm 1 V1/V2 and -t).
 
+r = the returns, or with ``fitness: ranks`` their centered ranks (Salimans et al. 2017)
 sigma = std of the rewards named by ``sigma_rewards``
 keep the b directions with the largest max(r+_i, r-_i)
 theta <- theta + alpha / (b * sigma) * sum_i (r+_i - r-_i) * delta_i
@@ -34,6 +35,17 @@ def top_indices(r_plus: np.ndarray, r_minus: np.ndarray, top: int) -> np.ndarray
     return np.argsort(-np.maximum(r_plus, r_minus), kind="stable")[:top]
 
 
+FITNESS_CHOICES = ("returns", "ranks")
+
+
+def centered_ranks(values: np.ndarray) -> np.ndarray:
+    """The ranks of values scaled to [-0.5, 0.5] (ties by order of appearance): only the order
+    of the returns is kept, so one fall's -100 weighs no more than any other worst return."""
+    ranks = np.empty(len(values))
+    ranks[np.argsort(values, kind="stable")] = np.arange(len(values))
+    return ranks / max(len(values) - 1, 1) - 0.5
+
+
 def ars_step(
     theta: np.ndarray,
     deltas: np.ndarray,
@@ -42,6 +54,7 @@ def ars_step(
     step_size: float,
     top: int,
     sigma_rewards: str = "all",
+    fitness: str = "returns",
 ) -> Step:
     """One ARS update.
 
@@ -53,7 +66,14 @@ def ars_step(
         top: b, the number of directions kept.
         sigma_rewards: 'all' (std of all 2h rewards, the study), 'top' (the 2b kept,
             Mania et al.'s ARS) or 'none' (basic random search, sigma = 1).
+        fitness: 'returns' (the paper) or 'ranks': r+ and r- replaced by the centered ranks
+            of all 2h returns before the selection, sigma and the step.
     """
+    if fitness == "ranks":
+        ranked = centered_ranks(np.concatenate([r_plus, r_minus]))
+        r_plus, r_minus = ranked[: len(r_plus)], ranked[len(r_plus) :]
+    elif fitness != "returns":
+        raise ValueError(f"fitness: unknown {fitness!r}")
     best = top_indices(r_plus, r_minus, top)
     if sigma_rewards == "all":
         sigma = float(np.concatenate([r_plus, r_minus]).std())

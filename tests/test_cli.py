@@ -103,6 +103,10 @@ BAD_RUNS = [
         ["--config", "{cfg:env_id: MountainCarContinuous-v0\nmirror: true}"],
         "mirror: MountainCarContinuous-v0 has no known left-right mirror",
     ),
+    (
+        ["--config", "{cfg:phases: [{when_eval_above: 100, fitness: rank}]}"],
+        "phases[0]: fitness: must be one of returns, ranks, got 'rank'",
+    ),
     (["--resume", "{run}", "--seed", "3"], "--resume continues a run with its own config"),
     (["--resume", "{run}", "--init", "{run}"], "--resume continues a run with its own config"),
     (["--init", "{tmp}/nothing.npz"], "no such checkpoint file"),

@@ -11,7 +11,7 @@ import pytest
 from ars_dist.directions import direction, directions, iteration_seeds
 from ars_dist.normalizer import RunningStat
 from ars_dist.policy import LinearPolicy
-from ars_dist.update import ars_step, top_indices
+from ars_dist.update import ars_step, centered_ranks, top_indices
 from rlcore.seeds import distinct_seeds, seeds
 
 CORE = [
@@ -56,6 +56,28 @@ def test_update_top_b_uses_best_directions_and_their_sigma():
     np.testing.assert_allclose(step.theta, [[1 + 0.1 * 2, 1.0]])
     brs = ars_step(theta, deltas, r_plus, r_minus, step_size=0.1, top=2, sigma_rewards="none")
     np.testing.assert_allclose(brs.theta, [[1 + 0.1 / 2 * 2, 1 - 0.1 / 2]])
+
+
+def test_centered_ranks_span_minus_half_to_half_in_order():
+    ranks = centered_ranks(np.array([3.0, -100.0, 5.0, 5.0, 0.0]))
+    np.testing.assert_allclose(ranks, [0, -0.5, 0.25, 0.5, -0.25])
+
+
+def test_rank_fitness_step_depends_only_on_the_order_of_the_returns():
+    rng = np.random.default_rng(3)
+    theta, deltas = rng.normal(size=(2, 3)), rng.normal(size=(6, 2, 3))
+    r_plus, r_minus = rng.normal(size=6), rng.normal(size=6)
+    step = ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all", "ranks")
+    # any increasing map of the returns, such as a fall's -100 in place of the worst, changes nothing
+    bent = np.exp(np.concatenate([r_plus, r_minus]))
+    bent[np.argmin(bent)] = -100.0
+    same = ars_step(theta, deltas, bent[:6], bent[6:], 0.1, 4, "all", "ranks")
+    np.testing.assert_array_equal(step.theta, same.theta)
+    assert list(step.top) == list(top_indices(r_plus, r_minus, 4))
+    ranked = centered_ranks(np.concatenate([r_plus, r_minus]))
+    by_hand = ars_step(theta, deltas, ranked[:6], ranked[6:], 0.1, 4, "all")
+    np.testing.assert_array_equal(step.theta, by_hand.theta)
+    assert not np.array_equal(step.theta, ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all").theta)
 
 
 def test_update_skips_when_all_rewards_equal():
