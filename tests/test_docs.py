@@ -53,3 +53,13 @@ def test_every_relative_link_and_figure_in_the_docs_exists():
             if path and "://" not in path and not (page.parent / path).exists():
                 broken.append(f"{page.relative_to(ROOT)}: {target}")
     assert not broken, broken
+
+
+def test_every_calibration_config_loads():
+    """docs/calibration.md's record names its candidates' files; each must stay a valid config."""
+    from ars_dist.config import load_config
+
+    paths = sorted((ROOT / "docs" / "calibration").glob("*.yaml"))
+    assert len(paths) > 50
+    for path in paths:
+        assert load_config(str(path)).env_id, path
