@@ -63,3 +63,20 @@ def test_every_calibration_config_loads():
     assert len(paths) > 50
     for path in paths:
         assert load_config(str(path)).env_id, path
+
+
+def test_the_validation_record_is_of_the_default():
+    """benchmarks/results/time_to_solve.json (the README's headline) was run with a calibration
+    file; every stage of it must train as the bundled default does (logging keys aside)."""
+    import dataclasses
+    import json
+
+    from ars_dist.config import PHASE_TRIGGERS, ARSConfig, load_config
+
+    def stages(cfg: ARSConfig) -> tuple[list[dict], list[ARSConfig]]:
+        triggers = [{k: v for k, v in p.items() if k in PHASE_TRIGGERS} for p in cfg.phases]
+        laid = [cfg.at(range(k))[0] for k in range(len(cfg.phases) + 1)]
+        return triggers, [dataclasses.replace(c, tensorboard=False) for c in laid]
+
+    record = json.loads((ROOT / "benchmarks" / "results" / "time_to_solve.json").read_text())
+    assert stages(load_config(record["args"]["config"])) == stages(load_config("default"))

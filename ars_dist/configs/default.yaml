@@ -1,19 +1,20 @@
 # The default: trains BipedalWalker-v3 from the zero policy and stops when a 100-episode check
 # on the unmodified reward passes mean >= 310 with at most 2% falls (above gymnasium's 300, so
 # the walker keeps a margin on unseen seeds), or at 25 M env steps. How we chose every number,
-# and what it gives over seeds 0-9: docs/calibration.md (this is its candidate M3).
+# and what it gives over seeds 0-9: docs/calibration.md (this is its candidate V1).
 #
 # Phase 0 learns to walk on a per-step clipped reward ([-1, 1]: a fall costs -1, not -100, so
 # falling is not worse than standing still, the trap the raw reward sets), h 32, b 16,
 # alpha 0.04, v 0.03, 1200-step training episodes: the onset that made the shipped walker's
 # ancestor, and gaits that spend little on torque. When the cheap 10-episode evaluation first
 # shows a walker (mean >= 100), phase 1 trains on the unmodified reward (a fall costs -100
-# again) with 1000-step training episodes, which pay for covering ground fast. From an
-# evaluation of 280, phase 2 trains on full-length episodes with a smaller step (0.02), still on
-# the unmodified reward, so the walker learns to stop falling before anything else: a walker
-# that still trips in 5-10% of episodes is hard to repair later. From 310, phase 3 puts a fall
-# at -10: a walker that reaches the flag scores ~364 less the env's torque charge, and with the
-# fall cheap ARS can compare the few points of torque (benchmarks/gait.py shows the account).
+# again) with 1000-step training episodes, which pay for covering ground fast, and a larger
+# noise (v 0.05), which leaves a slow gait sooner. From an evaluation of 280, phase 2 trains on
+# full-length episodes with a smaller step (0.02) and noise (0.03), still on the unmodified
+# reward, so the walker learns to stop falling before anything else: a walker that still trips
+# in 5-10% of episodes is hard to repair later. From 310, phase 3 puts a fall at -10: a walker
+# that reaches the flag scores ~364 less the env's torque charge, and with the fall cheap ARS
+# can compare the few points of torque (benchmarks/gait.py shows the account).
 # A run that has not begun to walk within 6 M env steps restarts (deterministically) from zero.
 num_directions: 32
 top_directions: 16
@@ -31,8 +32,10 @@ phases:
   - when_eval_above: 100
     reward_clip: null
     max_episode_steps: 1000
+    noise_std: 0.05
   - when_eval_above: 280
     step_size: 0.02
     max_episode_steps: null
+    noise_std: 0.03
   - when_eval_above: 310
     fall_penalty: -10.0
