@@ -9,7 +9,7 @@
 # ancestor, and gaits that spend little on torque. When the cheap 10-episode evaluation first
 # shows a walker (mean >= 100), phase 1 trains on the unmodified reward (a fall costs -100
 # again) with 1000-step training episodes, which pay for covering ground fast, and a larger
-# noise (v 0.05), which leaves a slow gait sooner. From an evaluation of 280, phase 2 trains on
+# noise (v 0.05), with which runs reached 280 sooner. From an evaluation of 280, phase 2 trains on
 # full-length episodes with a smaller step (0.02) and noise (0.03), still on the unmodified
 # reward, so the walker learns to stop falling before anything else: a walker that still trips
 # in 5-10% of episodes is hard to repair later. From 310, phase 3 puts a fall at -10: a walker
