@@ -16,12 +16,24 @@ if TYPE_CHECKING:
     from ars_dist.normalizer import RunningStat
 
 
+def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.tensordot(a, b, 1)`` (a's last axis against b's first) the same bits on every CPU.
+
+    ``a @ b`` goes to BLAS, which picks its kernels by CPU (with FMA or without, summing in
+    another order), so its last bits differ between machines; a run of a chaotic env that uses
+    it then diverges (another user's laptop, or a cluster whose nodes differ). An elementwise
+    product and numpy's own sum are the same IEEE operations in the same order everywhere (and
+    on a 4x24 policy faster than BLAS's call).
+    """
+    return np.add.reduce(a.reshape(a.shape + (1,) * (b.ndim - 1)) * b, axis=a.ndim - 1)
+
+
 class LinearPolicy:
     """The ARS policy with the normalizer folded into the weights.
 
     ``theta @ ((s - mean) / std)`` equals ``W @ s + c`` with ``W = theta / std`` and
-    ``c = -W @ mean``: one product and an add per step. Clipping uses ``np.minimum`` and
-    ``np.maximum``, several times cheaper than ``np.clip`` on a 4-vector.
+    ``c = -W @ mean``: one product and an add per step (by :func:`dot`, not BLAS). Clipping
+    uses ``np.minimum`` and ``np.maximum``, several times cheaper than ``np.clip`` on a 4-vector.
 
     Args:
         theta: (n_act, n_obs) float64 weights.
@@ -34,7 +46,7 @@ class LinearPolicy:
         self, theta: np.ndarray, mean: np.ndarray, std: np.ndarray, low: np.ndarray, high: np.ndarray
     ):
         self.weights = np.asarray(theta, dtype=np.float64) / std
-        self.bias = -self.weights @ mean
+        self.bias = -dot(self.weights, mean)
         self.low = np.asarray(low, dtype=np.float64)
         self.high = np.asarray(high, dtype=np.float64)
 
@@ -42,7 +54,7 @@ class LinearPolicy:
         """Stateless and deterministic: nothing to reset."""
 
     def act(self, obs: np.ndarray) -> np.ndarray:
-        return np.minimum(np.maximum(self.weights @ obs + self.bias, self.low), self.high)
+        return np.minimum(np.maximum(dot(self.weights, obs) + self.bias, self.low), self.high)
 
 
 def normalization(cfg: ARSConfig, obs: RunningStat) -> tuple[np.ndarray, np.ndarray]:

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ars_dist.policy import dot
+
 
 @dataclass(frozen=True)
 class Step:
@@ -86,5 +88,5 @@ def ars_step(
     if sigma == 0.0:
         return Step(theta, sigma, best, skipped=True)
     weights = r_plus[best] - r_minus[best]
-    gradient = np.tensordot(weights, deltas[best], axes=1)
+    gradient = dot(weights, deltas[best])  # not BLAS: the same bits on every CPU
     return Step(theta + step_size / (top * sigma) * gradient, sigma, best, skipped=False)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -134,3 +135,43 @@ def test_episode_seeds_are_distinct_words_of_the_seed_sequence():
     drawn = distinct_seeds(5, 200)
     assert len(set(drawn.tolist())) == 200
     np.testing.assert_array_equal(drawn, np.random.SeedSequence(5).generate_state(200, dtype=np.uint32))
+
+
+# The policy's action and the update, on random inputs of the walker's sizes, as one digest.
+_DIGEST = """
+import hashlib
+import numpy as np
+from ars_dist.policy import LinearPolicy
+from ars_dist.update import ars_step
+
+rng = np.random.default_rng(0)
+h, out = hashlib.sha256(), []
+for _ in range(20):
+    theta, mean, std = rng.normal(size=(4, 24)), rng.normal(size=24), rng.uniform(0.01, 2, size=24)
+    policy = LinearPolicy(theta, mean, std, -np.ones(4), np.ones(4))
+    out += [policy.act(obs) for obs in rng.normal(size=(50, 24))]
+    deltas, r = rng.normal(size=(32, 4, 24)), rng.normal(size=(2, 32)) * 100
+    out.append(ars_step(theta, deltas, r[0], r[1], 0.02, 16, "all", "returns").theta)
+print(hashlib.sha256(b"".join(a.tobytes() for a in out)).hexdigest())
+"""
+
+
+# An SSE-only and an AVX BLAS kernel without FMA, and numpy's own loops at the x86-64-v2 level,
+# each against what this CPU gets by default (on other CPUs or BLAS builds some are no change).
+OTHER_CPUS = [{"OPENBLAS_CORETYPE": "Nehalem"}, {"OPENBLAS_CORETYPE": "Sandybridge"}]
+OTHER_CPUS += [{"NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4"}]
+
+
+@pytest.mark.parametrize("cpu", OTHER_CPUS, ids=lambda env: "-".join(env.values()))
+def test_training_arithmetic_is_the_same_bits_on_any_cpu(cpu):
+    """A run is bit-identical on any machine (a cluster's nodes may differ), so the policy and
+    the update must not depend on the kernels numpy and its BLAS pick for the CPU."""
+
+    def digest(**env: str) -> str:
+        done = subprocess.run(
+            [sys.executable, "-c", _DIGEST], capture_output=True, text=True, env={**os.environ, **env}
+        )
+        assert done.returncode == 0, done.stderr
+        return done.stdout.strip()
+
+    assert digest(**cpu) == digest()
