@@ -11,7 +11,7 @@ import pytest
 
 from ars_dist.directions import direction, directions, iteration_seeds
 from ars_dist.normalizer import RunningStat
-from ars_dist.policy import LinearPolicy
+from ars_dist.policy import LinearPolicy, dot
 from ars_dist.update import ars_step, centered_ranks, top_indices
 from rlcore.seeds import distinct_seeds, seeds
 
@@ -137,6 +137,15 @@ def test_episode_seeds_are_distinct_words_of_the_seed_sequence():
     np.testing.assert_array_equal(drawn, np.random.SeedSequence(5).generate_state(200, dtype=np.uint32))
 
 
+def test_dot_is_tensordot():
+    rng = np.random.default_rng(3)
+    w, x, deltas = rng.normal(size=(4, 24)), rng.normal(size=24), rng.normal(size=(16, 4, 24))
+    np.testing.assert_allclose(dot(w, x), w @ x, rtol=1e-12, atol=1e-12)
+    weights = x[:16]
+    np.testing.assert_allclose(dot(weights, deltas), np.tensordot(weights, deltas, 1), rtol=1e-12, atol=1e-12)
+    assert dot(w, x).shape == (4,) and dot(weights, deltas).shape == (4, 24)
+
+
 # The policy's action and the update, on random inputs of the walker's sizes, as one digest.
 _DIGEST = """
 import hashlib
@@ -145,7 +154,7 @@ from ars_dist.policy import LinearPolicy
 from ars_dist.update import ars_step
 
 rng = np.random.default_rng(0)
-h, out = hashlib.sha256(), []
+out = []
 for _ in range(20):
     theta, mean, std = rng.normal(size=(4, 24)), rng.normal(size=24), rng.uniform(0.01, 2, size=24)
     policy = LinearPolicy(theta, mean, std, -np.ones(4), np.ones(4))
