@@ -13,11 +13,14 @@ import math
 import typing
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ars_dist.update import FITNESS_CHOICES
 from rlcore.config import ConfigError, ConfigKind, check_type, option, require
 from rlcore.envs import MIRRORS, mirror, reward_threshold
+
+if TYPE_CHECKING:
+    from rlcore.evaluation import EvalSummary
 
 SIGMA_CHOICES = ("all", "top", "none")
 # What starts a training phase: a fixed iteration, the cheap evaluation reaching a mean, or a full
@@ -125,6 +128,12 @@ class ARSConfig:
     )
     check_max_falls: float = option(
         1.0, "the full check passes only if at most this fraction of its episodes fall"
+    )
+    confirm_episodes: int = option(
+        0,
+        "when the full check passes, a second check on this many other fresh episodes must pass "
+        "too (the same bar), so that a run is not solved by one lucky draw among many checks; "
+        "0: no second check",
     )
     stop_when_solved: bool = option(True, "stop training once the full check passes")
     restart_env_steps: int | None = option(
@@ -242,6 +251,10 @@ class ARSConfig:
         """The mean at which the cheap evaluation calls the full check, and the check passes."""
         return self.threshold if self.check_mean is None else self.check_mean
 
+    def check_passes(self, check: EvalSummary) -> bool:
+        """Whether a full check (or its confirmation) passes: mean >= pass_mean, falls <= check_max_falls."""
+        return check.mean >= self.pass_mean and check.fall_fraction <= self.check_max_falls
+
     @property
     def threshold(self) -> float:
         """solve_threshold, which validation resolves from the env when it is null."""
@@ -341,6 +354,7 @@ def _check_values(cfg: ARSConfig) -> None:
     )
     require(0 <= cfg.check_max_falls <= 1, f"check_max_falls: must be in [0, 1], got {cfg.check_max_falls}")
     require(cfg.solve_episodes >= 1, f"solve_episodes: must be >= 1, got {cfg.solve_episodes}")
+    require(cfg.confirm_episodes >= 0, f"confirm_episodes: must be >= 0, got {cfg.confirm_episodes}")
     require(
         cfg.restart_env_steps is None or cfg.restart_env_steps >= 1,
         f"restart_env_steps: must be >= 1 or null, got {cfg.restart_env_steps}",

@@ -66,6 +66,8 @@ COLUMNS = (
     "eval/steps_mean",
     "eval/solve_check_mean",
     "eval/solve_check_falls",
+    "eval/confirm_check_mean",
+    "eval/confirm_check_falls",
     "time/iteration_seconds",
     "time/steps_per_second",
     "time/coordinator_seconds",

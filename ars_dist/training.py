@@ -26,7 +26,7 @@ from rlcore.envs import describe_env
 from rlcore.evaluation import EvalSummary
 from rlcore.files import atomic_write_bytes
 from rlcore.metrics import MetricsLog
-from rlcore.seeds import EVAL, FINAL, SOLVE
+from rlcore.seeds import CONFIRM, EVAL, FINAL, SOLVE
 
 log = logging.getLogger("ars_dist")
 
@@ -136,10 +136,34 @@ def _evaluate_into(trainer: Trainer, row: dict[str, Any], run_dir: Path) -> None
             100 * full.fall_fraction,
         )
         trainer.begin_phases(summary.mean, (full.mean, full.fall_fraction))
-        if not trainer.solved and full.mean >= cfg.pass_mean and full.fall_fraction <= cfg.check_max_falls:
-            checkpoint.save(run_dir / "solved.npz", state, cfg)
-            checkpoint.save(run_dir / "best.npz", state, cfg)
-            trainer.solved, trainer.check = True, full
+        if not trainer.solved and cfg.check_passes(full):
+            confirmed, check = _confirm(trainer, full, row)
+            if confirmed:
+                checkpoint.save(run_dir / "solved.npz", state, cfg)
+                checkpoint.save(run_dir / "best.npz", state, cfg)
+                trainer.solved, trainer.check = True, check
+
+
+def _confirm(
+    trainer: Trainer, full: EvalSummary, row: dict[str, Any] | None = None, state: TrainState | None = None
+) -> tuple[bool, EvalSummary]:
+    """Whether a passed full check holds on confirm_episodes other fresh episodes (always, when the
+    config asks for none), and the episodes of both."""
+    cfg = trainer.cfg
+    if not cfg.confirm_episodes:
+        return True, full
+    again = trainer.evaluate(CONFIRM, cfg.confirm_episodes, state)
+    if row is not None:
+        row["eval/confirm_check_mean"] = again.mean
+        row["eval/confirm_check_falls"] = again.fall_fraction
+    log.info(
+        "iteration %d: confirmation over %d other episodes %.1f (falls %.0f%%)",
+        (state or trainer.state).iteration,
+        cfg.confirm_episodes,
+        again.mean,
+        100 * again.fall_fraction,
+    )
+    return cfg.check_passes(again), EvalSummary(full.episodes + again.episodes, full.threshold)
 
 
 @dataclass(frozen=True)
@@ -147,12 +171,14 @@ class RunResult:
     """How a run ended, and the full check of its answer (the policy a user should take).
 
     Attributes:
-        solved: whether a full check passed (mean >= check_mean, falls <= check_max_falls).
+        solved: whether a full check passed (mean >= check_mean, falls <= check_max_falls), and
+            its confirmation when the config asks for one.
         iteration, env_steps, wall_seconds, best_eval: the run's counters at its end.
         answer: the run dir's file holding the answer: solved.npz, else best.npz (the best
             cheap evaluation), else checkpoint.npz.
         answer_iteration: the iteration of the answer.
-        check: the answer's full check: the one that passed, or one on episodes of its own.
+        check: the answer's full check: the one that passed (with its confirmation's episodes),
+            or one on episodes of its own.
     """
 
     solved: bool
@@ -183,7 +209,11 @@ def finish(trainer: Trainer, run_dir: Path) -> RunResult:
     answer = checkpoint.resolve(run_dir).name
     state, _ = checkpoint.load(run_dir / answer)
     if answer == "solved.npz":
-        check = trainer.check or trainer.evaluate(SOLVE, cfg.solve_episodes, state)
+        # A resumed solved run checks its answer again: the same episodes, so the same figures.
+        check = (
+            trainer.check
+            or _confirm(trainer, trainer.evaluate(SOLVE, cfg.solve_episodes, state), state=state)[1]
+        )
     else:
         check = trainer.evaluate(FINAL, cfg.solve_episodes, state)
     final = trainer.state

@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 # ARS: an iteration's directions and training envs, its cheap evaluation, its full check, the
-# final check of a run's answer.
-TRAIN, EVAL, SOLVE, FINAL = 0, 1, 2, 3
+# final check of a run's answer, the confirmation of a passed full check.
+TRAIN, EVAL, SOLVE, FINAL, CONFIRM = 0, 1, 2, 3, 4
 # DQN: network initialization; an episode's env and exploration.
 DQN_INIT, DQN_EPISODE = 10, 11
 

@@ -54,6 +54,7 @@ def test_a_file_sets_a_subset_and_flags_override(tmp_path):
         ({"obs_std_floor": -0.1}, "obs_std_floor: must be >= 0"),
         ({"check_mean": 290}, "check_mean: must be >= solve_threshold=300.0"),
         ({"check_max_falls": 1.5}, "check_max_falls: must be in [0, 1]"),
+        ({"confirm_episodes": -1}, "confirm_episodes: must be >= 0"),
     ],
 )
 def test_bad_values_name_the_field(values, message):

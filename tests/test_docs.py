@@ -67,7 +67,9 @@ def test_every_calibration_config_loads():
 
 def test_the_validation_record_is_of_the_default():
     """benchmarks/results/time_to_solve.json (the README's headline) was run with a calibration
-    file; every stage of it must train as the bundled default does (logging keys aside)."""
+    file (V1); every stage of it must train as the bundled default does (logging keys aside).
+    The default stops later than V1 did, by the confirmation of its check (V2), as the README
+    and docs/calibration.md say: that key aside too."""
     import dataclasses
     import json
 
@@ -76,7 +78,7 @@ def test_the_validation_record_is_of_the_default():
     def stages(cfg: ARSConfig) -> tuple[list[dict], list[ARSConfig]]:
         triggers = [{k: v for k, v in p.items() if k in PHASE_TRIGGERS} for p in cfg.phases]
         laid = [cfg.at(range(k))[0] for k in range(len(cfg.phases) + 1)]
-        return triggers, [dataclasses.replace(c, tensorboard=False) for c in laid]
+        return triggers, [dataclasses.replace(c, tensorboard=False, confirm_episodes=0) for c in laid]
 
     record = json.loads((ROOT / "benchmarks" / "results" / "time_to_solve.json").read_text())
     assert stages(load_config(record["args"]["config"])) == stages(load_config("default"))

@@ -19,6 +19,7 @@ from ars_dist.training import train
 from rlcore.config import ConfigError
 from rlcore.evaluation import EpisodeResult
 from rlcore.metrics import MetricsLog, read_metrics
+from rlcore.seeds import CONFIRM, seeds
 from tests.conftest import TINY_SHAPED
 
 # The first cheap evaluation (iteration 2) starts phase 1; phase 2 waits for a mean no tiny run reaches.
@@ -101,6 +102,42 @@ def test_the_full_check_passes_only_within_its_share_of_falls(tmp_path, falls, s
     rows = read_metrics(tmp_path / "metrics.csv")
     assert float(rows[1]["eval/solve_check_falls"]) == falls / 100
     assert result.answer == ("solved.npz" if solved else "best.npz")
+
+
+class _LowOnSomeSeeds(_ScriptedPool):
+    """Evaluation episodes score 320 and never fall, except on the given seeds: 200."""
+
+    def __init__(self, low_seeds):
+        self.low = {int(s) for s in low_seeds}
+
+    def run_episodes(self, policy, seeds):
+        return [EpisodeResult(int(s), 200.0 if int(s) in self.low else 320.0, 900, False) for s in seeds]
+
+
+def test_a_passed_check_must_hold_on_its_confirmation_and_a_resumed_run_reports_the_same(tmp_path):
+    cfg = from_mapping(
+        {**TINY_SHAPED, "normalize_observations": False, "check_mean": 310.0, "confirm_episodes": 30}
+        | {"iterations": 6}
+    )
+    # The first full check (iteration 2) passes; its confirmation's episodes score 200.
+    pool = _LowOnSomeSeeds(seeds(cfg.seed, CONFIRM, 2, 30))
+    trainer, result = _train(cfg, tmp_path, pool=pool)
+    assert result.solved and trainer.state.iteration == 4  # the check at 4 and its confirmation pass
+    rows = read_metrics(tmp_path / "metrics.csv")
+    assert [r["eval/confirm_check_mean"] for r in rows] == ["", "200", "", "320"]
+    assert len(result.check.episodes) == TINY_SHAPED["solve_episodes"] + 30 and result.check.mean == 320
+    solved, _ = checkpoint.load(tmp_path / "solved.npz")
+    assert solved.iteration == 4
+
+    # Resumed when solved, the run trains no further and checks its answer again: the same episodes.
+    again = Trainer(cfg, pool, trainer.state, -np.ones(4), np.ones(4))
+    again.solved = True
+    metrics = MetricsLog(tmp_path, COLUMNS, upto=4)
+    try:
+        resumed = train(again, tmp_path, metrics)
+    finally:
+        metrics.close()
+    assert resumed.check.episodes == result.check.episodes and again.state.iteration == 4
 
 
 def test_the_std_floor_is_what_the_policy_and_the_checkpoint_divide_by(tmp_path):

@@ -1,7 +1,10 @@
 # The default: trains BipedalWalker-v3 from the zero policy and stops when a 100-episode check
 # on the unmodified reward passes mean >= 310 with at most 2% falls (above gymnasium's 300, so
-# the walker keeps a margin on unseen seeds), or at 25 M env steps. How we chose every number,
-# and what it gives over seeds 0-9: docs/calibration.md (this is its candidate V1).
+# the walker keeps a margin on unseen seeds) and then passes again on 100 other episodes, or at
+# 25 M env steps. A run calls the check at every cheap evaluation above 310, so one check alone
+# passes on a lucky draw: 4 of the 7 walkers that passed it in V1's validation missed its bar on
+# 100 other episodes. How we chose every number, and what it gives over seeds 0-9:
+# docs/calibration.md (this is its candidate V1 with the confirmation: V2).
 #
 # Phase 0 learns to walk on a per-step clipped reward ([-1, 1]: a fall costs -1, not -100, so
 # falling is not worse than standing still, the trap the raw reward sets), h 32, b 16,
@@ -24,6 +27,7 @@ reward_clip: 1.0
 max_episode_steps: 1200
 check_mean: 310
 check_max_falls: 0.02
+confirm_episodes: 100
 restart_env_steps: 6000000
 max_restarts: 3
 iterations: 5000
