@@ -190,7 +190,7 @@ def summary_line(result: RunResult, run_dir: Path) -> str:
         f"{'solved' if result.solved else 'not solved'} after {result.iteration} iterations, "
         f"{result.env_steps} env steps, {result.wall_seconds:.0f} s; best evaluation {result.best_eval:.1f}; "
         f"{run_dir / result.answer} over {len(check.episodes)} episodes: mean {check.mean:.1f}, "
-        f"falls {check.fall_fraction:.0%}"
+        f"falls {100 * check.fall_fraction:.3g}%"  # 1 of a solved run's 200 episodes: 0.5%
     )
 
 

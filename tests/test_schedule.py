@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,9 +16,10 @@ from ars_dist.coordinator import COLUMNS, Trainer
 from ars_dist.normalizer import RunningStat
 from ars_dist.policy import normalization
 from ars_dist.rollout import DirectionResult, LocalPool
-from ars_dist.training import train
+from ars_dist.run import summary_line
+from ars_dist.training import RunResult, train
 from rlcore.config import ConfigError
-from rlcore.evaluation import EpisodeResult
+from rlcore.evaluation import EpisodeResult, EvalSummary
 from rlcore.metrics import MetricsLog, read_metrics
 from rlcore.seeds import CONFIRM, seeds
 from tests.conftest import TINY_SHAPED
@@ -138,6 +140,12 @@ def test_a_passed_check_must_hold_on_its_confirmation_and_a_resumed_run_reports_
     finally:
         metrics.close()
     assert resumed.check.episodes == result.check.episodes and again.state.iteration == 4
+
+
+def test_the_summary_line_counts_a_fall_in_200_episodes():
+    episodes = tuple(EpisodeResult(k, 320.0, 900, k == 0) for k in range(200))
+    result = RunResult(True, 9, 1000, 5.0, 320.0, "solved.npz", 8, EvalSummary(episodes))
+    assert summary_line(result, Path("r")).endswith("r/solved.npz over 200 episodes: mean 320.0, falls 0.5%")
 
 
 def test_the_std_floor_is_what_the_policy_and_the_checkpoint_divide_by(tmp_path):
