@@ -68,6 +68,19 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert r["course_reached_min"] > 0.99  # at the flag
 
 
+def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small(tmp_path, monkeypatch, capsys):
+    import benchmarks.check_spread as check_spread
+
+    monkeypatch.setattr(check_spread, "RESULTS", tmp_path)
+    assert check_spread.main(["pretrained", "--sets", "2", "--episodes", "2"]) == 0
+    record = json.loads((tmp_path / "check_spread.json").read_text())
+    assert [r["set"] for r in record["sets"]] == ["--seed 1000", "--seed 1001"]
+    assert record["pooled"]["episodes"] == 4 and record["pooled"]["short_of_the_end"] == 0
+    assert record["sets_passing"] == 2 and record["set_mean_std"] < 2
+    assert "2 of 2 sets pass mean >= 310 with falls <= 2%" in capsys.readouterr().out
+    assert check_spread.main(["pretrained", "--max-falls", "3"]) == 2
+
+
 def test_the_account_on_hardcore_shows_where_the_walker_falls(tmp_path, monkeypatch):
     import benchmarks.gait as gait
 
