@@ -23,7 +23,8 @@ from pathlib import Path
 from ars_dist import checkpoint
 from rlcore.cli import OneLineParser, fail, positive_int
 from rlcore.config import ConfigError
-from rlcore.evaluation import EvalSummary, evaluate_policy
+from rlcore.envs import Policy
+from rlcore.evaluation import EpisodePool, EvalSummary, evaluate_policy
 from rlcore.pool import ray_pool
 from rlcore.seeds import distinct_seeds
 
@@ -46,6 +47,27 @@ def row(name: str, summary: EvalSummary) -> dict:
     }
 
 
+def check_sets(
+    pool: EpisodePool, policy: Policy, sets: int, episodes: int, threshold: float
+) -> list[EvalSummary]:
+    """The policy on sets of episodes, set k those of ``distinct_seeds(FIRST_SEED + k, episodes)``."""
+    return [
+        evaluate_policy(pool, policy, distinct_seeds(FIRST_SEED + k, episodes), threshold)
+        for k in range(sets)
+    ]
+
+
+def spread(sets: list[EvalSummary], bar: float, max_falls: float) -> dict:
+    """Each set's row, the pooled row, the std of the set means and how many sets pass the bar."""
+    means = [s.mean for s in sets]
+    return {
+        "sets": [row(f"--seed {FIRST_SEED + k}", s) for k, s in enumerate(sets)],
+        "pooled": row("pooled", EvalSummary(tuple(e for s in sets for e in s.episodes), sets[0].threshold)),
+        "set_mean_std": statistics.stdev(means) if len(means) > 1 else 0.0,
+        "sets_passing": sum(s.mean >= bar and s.fall_fraction <= max_falls for s in sets),
+    }
+
+
 def main(argv: list[str] | None = None) -> int:
     p = OneLineParser(prog="python benchmarks/check_spread.py", description=__doc__.splitlines()[0])
     p.add_argument("source", nargs="?", default="pretrained", help="checkpoint, run dir or 'pretrained'")
@@ -63,32 +85,20 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         return fail(str(exc))
     with ray_pool(None, args.workers, env_id) as (pool, _):
-        sets = [
-            evaluate_policy(pool, policy, distinct_seeds(FIRST_SEED + k, args.episodes), threshold)
-            for k in range(args.sets)
-        ]
-    rows = [row(f"--seed {FIRST_SEED + k}", s) for k, s in enumerate(sets)]
-    pooled = row("pooled", EvalSummary(tuple(e for s in sets for e in s.episodes), threshold))
-    means = [s.mean for s in sets]
-    passing = sum(s.mean >= args.bar and s.fall_fraction <= args.max_falls for s in sets)
-    for r in [*rows, pooled]:
+        sets = check_sets(pool, policy, args.sets, args.episodes, threshold)
+    record = {"source": str(path), "args": {k: v for k, v in vars(args).items() if k != "source"}}
+    record |= spread(sets, args.bar, args.max_falls)
+    for r in [*record["sets"], record["pooled"]]:
         print(
             f"{r['set']:>12}: {r['episodes']} episodes, mean {r['mean']:.1f}, falls {100 * r['falls']:.3g}%, "
             f"short of the end {100 * r['short_of_the_end']:.3g}%"
         )
-    spread = statistics.stdev(means) if len(means) > 1 else 0.0
+    means = [s.mean for s in sets]
     print(
-        f"{path}: set means {min(means):.1f}-{max(means):.1f} (std {spread:.1f}); "
-        f"{passing} of {len(sets)} sets pass mean >= {args.bar:g} with falls <= {args.max_falls:.0%}"
+        f"{path}: set means {min(means):.1f}-{max(means):.1f} (std {record['set_mean_std']:.1f}); "
+        f"{record['sets_passing']} of {len(sets)} sets pass mean >= {args.bar:g} "
+        f"with falls <= {args.max_falls:.0%}"
     )
-    record = {
-        "source": str(path),
-        "args": {k: v for k, v in vars(args).items() if k != "source"},
-        "sets": rows,
-        "pooled": pooled,
-        "set_mean_std": spread,
-        "sets_passing": passing,
-    }
     RESULTS.mkdir(exist_ok=True)
     (RESULTS / "check_spread.json").write_text(json.dumps(record, indent=1) + "\n")
     return 0

@@ -9,6 +9,7 @@ import pytest
 
 from ars_dist.checkpoint import pretrained_path
 from ars_dist.config import from_json, load_config
+from rlcore.seeds import distinct_seeds
 from tests.conftest import run_cli
 
 # The shipped walker came from two CLI runs (docs/reproducing.md): `first_default` on seed 0,
@@ -68,16 +69,21 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert r["course_reached_min"] > 0.99  # at the flag
 
 
-def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small(tmp_path, monkeypatch, capsys):
+def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small():
     import benchmarks.check_spread as check_spread
+    from ars_dist.checkpoint import load_policy
+    from rlcore.evaluation import EpisodeRunner
 
-    monkeypatch.setattr(check_spread, "RESULTS", tmp_path)
-    assert check_spread.main(["pretrained", "--sets", "2", "--episodes", "2"]) == 0
-    record = json.loads((tmp_path / "check_spread.json").read_text())
+    policy, env_id, threshold = load_policy(pretrained_path())
+    runner = EpisodeRunner(env_id)
+    sets = check_spread.check_sets(runner, policy, 2, 2, threshold)
+    runner.close()
+    assert [e.seed for e in sets[1].episodes] == [int(s) for s in distinct_seeds(1001, 2)]
+    record = check_spread.spread(sets, 310.0, 0.02)
     assert [r["set"] for r in record["sets"]] == ["--seed 1000", "--seed 1001"]
     assert record["pooled"]["episodes"] == 4 and record["pooled"]["short_of_the_end"] == 0
     assert record["sets_passing"] == 2 and record["set_mean_std"] < 2
-    assert "2 of 2 sets pass mean >= 310 with falls <= 2%" in capsys.readouterr().out
+    assert check_spread.spread(sets, 330.0, 0.02)["sets_passing"] == 0
     assert check_spread.main(["pretrained", "--max-falls", "3"]) == 2
 
 
