@@ -65,13 +65,13 @@ def table(record: dict) -> str:
         f"Config `{args['config']}`, {args['workers_per_trial']} workers per seed, budget "
         f"{args['max_env_steps'] / 1e6:g} M env steps: **{solved} of {len(rows)} seeds solved**.",
         "",
-        "| seed | solved | iteration | env steps | training min | 100-episode check | falls |",
+        "| seed | solved | iteration | env steps | training min | full check (and confirmation) | falls |",
         "|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         lines.append(
             f"| {r['seed']} | {'yes' if r['solved'] else 'no'} | {r['iteration']} | {r['env_steps']:,} | "
-            f"{r['training_seconds'] / 60:.1f} | {r['check_mean']:.1f} | {r['check_falls']:.0%} |"
+            f"{r['training_seconds'] / 60:.1f} | {r['check_mean']:.1f} | {100 * r['check_falls']:.3g}% |"
         )
     if median is None:
         lines.append(f"| median of {len(rows)} | not solved by the median seed | | | | | |")
