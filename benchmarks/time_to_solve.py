@@ -8,9 +8,10 @@ C --seed S`` makes, bit for bit) that stops when its full check passes or at the
 budget. With the default 2 workers per trial on 2 cores the trials run one after another, so
 each one's training seconds are those of a 2-worker run, the way ``make run`` trains. An OUT
 that holds the same sweep is resumed (or just read, when it is done). Prints the per-seed
-table, the median over all seeds (an unsolved seed counts as slower than any solved one) and
-the issue's targets, draws every seed's learning curve into ``OUT/curves.png`` and writes
-``benchmarks/results/time_to_solve.json``.
+table, the median over all seeds (an unsolved seed counts as slower than any solved one), the
+issue's targets and how many solved answers hold the bar on 100 fresh episodes (``python -m
+ars_dist.evaluate RUN --episodes 100 --seed 7``), draws every seed's learning curve into
+``OUT/curves.png`` and writes ``benchmarks/results/time_to_solve.json``.
 """
 
 from __future__ import annotations
@@ -26,6 +27,9 @@ RESULTS = Path(__file__).parent / "results"
 # The goal of the "every seed walks" issue, checked on what the sweep measured.
 TARGETS = {"solved_share": 0.9, "max_env_steps": 25e6, "median_env_steps": 10e6, "median_minutes": 12.0}
 CHECK_MEAN, CHECK_FALLS = 310.0, 0.02
+# Every solved answer is also scored on episodes no check has seen:
+# `python -m ars_dist.evaluate RUN --episodes 100 --seed 7`.
+FRESH_SEED, FRESH_EPISODES = 7, 100
 
 
 def median_to_solve(rows: list[dict]) -> dict[str, float] | None:
@@ -65,22 +69,54 @@ def table(record: dict) -> str:
         f"Config `{args['config']}`, {args['workers_per_trial']} workers per seed, budget "
         f"{args['max_env_steps'] / 1e6:g} M env steps: **{solved} of {len(rows)} seeds solved**.",
         "",
-        "| seed | solved | iteration | env steps | training min | full check (and confirmation) | falls |",
-        "|---|---|---|---|---|---|---|",
+        "| seed | solved | iteration | env steps | training min | full check (and confirmation) | falls "
+        f"| {FRESH_EPISODES} fresh episodes (--seed {FRESH_SEED}) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
+        fresh = f"{r['fresh_mean']:.1f}, {100 * r['fresh_falls']:.3g}% falls" if "fresh_mean" in r else "-"
         lines.append(
             f"| {r['seed']} | {'yes' if r['solved'] else 'no'} | {r['iteration']} | {r['env_steps']:,} | "
-            f"{r['training_seconds'] / 60:.1f} | {r['check_mean']:.1f} | {100 * r['check_falls']:.3g}% |"
+            f"{r['training_seconds'] / 60:.1f} | {r['check_mean']:.1f} | {100 * r['check_falls']:.3g}% | "
+            f"{fresh} |"
         )
     if median is None:
-        lines.append(f"| median of {len(rows)} | not solved by the median seed | | | | | |")
+        lines.append(f"| median of {len(rows)} | not solved by the median seed | | | | | | |")
     else:
         minutes = median["training_seconds"] / 60
-        lines.append(f"| median of {len(rows)} | | | {median['env_steps']:,.0f} | {minutes:.1f} | | |")
+        lines.append(f"| median of {len(rows)} | | | {median['env_steps']:,.0f} | {minutes:.1f} | | | |")
     lines.append("")
     lines += [f"- {target}: {'met' if met else 'MISSED'}" for target, met in record["targets"].items()]
+    lines.append(f"- {holding(rows)}")
     return "\n".join(lines) + "\n"
+
+
+def holding(rows: list[dict]) -> str:
+    """How many solved answers hold the check's bar on fresh episodes (a check passed often
+    enough passes a walker a little below its bar: docs/calibration.md, V2)."""
+    fresh = [r for r in rows if "fresh_mean" in r]
+    held = sum(r["fresh_mean"] >= CHECK_MEAN and r["fresh_falls"] <= CHECK_FALLS for r in fresh)
+    return (
+        f"solved answers at mean >= {CHECK_MEAN:g} with falls <= {CHECK_FALLS:.0%} on {FRESH_EPISODES} "
+        f"fresh episodes: {held} of {len(fresh)}"
+    )
+
+
+def score_fresh(rows: list[dict], out: Path) -> None:
+    """Adds fresh_mean and fresh_falls to each solved row: its answer on FRESH_EPISODES fresh
+    episodes, by ``python -m ars_dist.evaluate`` (kept in OUT/fresh/, so a sweep read again
+    does not run them again)."""
+    for r in rows:
+        if not r["solved"]:
+            continue
+        run = out / "runs" / f"{r['config']}__seed{r['seed']}"
+        path = out / "fresh" / f"{run.name}.json"
+        if not path.exists():
+            path.parent.mkdir(exist_ok=True)
+            flags = ["--episodes", str(FRESH_EPISODES), "--seed", str(FRESH_SEED), "--json", str(path)]
+            subprocess.run([sys.executable, "-m", "ars_dist.evaluate", str(run), *flags], check=True)
+        summary = json.loads(path.read_text())
+        r["fresh_mean"], r["fresh_falls"] = summary["mean"], summary["fall_fraction"]
 
 
 def sweep_command(args: argparse.Namespace) -> list[str]:
@@ -132,6 +168,7 @@ def main() -> None:
     args.seeds = parse_seeds(args.seeds)
     args.out = args.out or Path("runs/time_to_solve") / Path(args.config).stem
     rows = run_sweep(args)
+    score_fresh(rows, args.out)
     median = median_to_solve(rows)
     targets = verdicts(rows, median)
     record = {

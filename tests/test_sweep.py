@@ -174,3 +174,25 @@ def test_a_sweep_dir_is_not_overwritten_and_resume_needs_a_sweep(tmp_path):
 def test_seed_errors_are_config_errors():
     with pytest.raises(ConfigError):
         parse_seeds(["-1"])
+
+
+def test_time_to_solve_scores_each_solved_answer_on_fresh_episodes(tmp_path):
+    from benchmarks.time_to_solve import holding, score_fresh, table
+
+    rows = [
+        {"config": "default", "seed": s, "solved": solved, "iteration": 9, "env_steps": 10}
+        | {"training_seconds": 60.0, "check_mean": 311.0, "check_falls": 0.005}
+        for s, solved in ((0, True), (1, False), (2, True))
+    ]
+    (tmp_path / "fresh").mkdir()
+    for seed, mean, falls in ((0, 312.5, 0.01), (2, 305.0, 0.03)):  # what ars_dist.evaluate --json wrote
+        (tmp_path / "fresh" / f"default__seed{seed}.json").write_text(
+            json.dumps({"mean": mean, "fall_fraction": falls})
+        )
+    score_fresh(rows, tmp_path)
+    assert [r.get("fresh_mean") for r in rows] == [312.5, None, 305.0]
+    assert holding(rows).endswith("on 100 fresh episodes: 1 of 2")
+    args = {"config": "default", "workers_per_trial": 2, "max_env_steps": 25_000_000}
+    text = table({"rows": rows, "median": None, "targets": {}, "args": args})
+    assert "| 0 | yes | 9 | 10 | 1.0 | 311.0 | 0.5% | 312.5, 1% falls |" in text
+    assert "| 1 | no | 9 | 10 | 1.0 | 311.0 | 0.5% | - |" in text
