@@ -82,6 +82,12 @@ def local_ray():
     ray.shutdown()
 
 
+@pytest.fixture(scope="module")
+def ray_address(local_ray) -> str:
+    """The module's embedded Ray for CLI runs to join (``--address``): one Ray start, not one per run."""
+    return local_ray.get_runtime_context().gcs_address
+
+
 @pytest.fixture(scope="session")
 def full_run(tmp_path_factory) -> Path:
     """A 4-iteration, 2-worker run through the training CLI, shared read-only by the test modules."""

@@ -28,14 +28,15 @@ def test_a_run_writes_config_metrics_and_checkpoints(full_run):
     assert "num_directions: 4" in (full_run / "config.yaml").read_text()
 
 
-def test_resume_continues_to_the_total_bit_identically(full_run, tmp_path, tiny_config):
+def test_resume_continues_to_the_total_bit_identically(full_run, tmp_path, tiny_config, ray_address):
     run_dir = tmp_path / "run"
     config = str(tiny_config())
     first = run_cli(
         "ars_dist.run", "--config", config, "--iterations", "2", "--out", str(run_dir), "--no-progress"
     )
     assert first.returncode == 0, first.stderr
-    second = run_cli("ars_dist.run", "--resume", str(run_dir), "--iterations", "4", "--workers", "1")
+    resume = ["--resume", str(run_dir), "--iterations", "4", "--workers", "1"]
+    second = run_cli("ars_dist.run", *resume, "--address", ray_address)  # on a running Ray, as on a cluster
     assert second.returncode == 0, second.stderr
     with np.load(run_dir / "checkpoint.npz") as a, np.load(full_run / "checkpoint.npz") as b:
         for key in ("theta", "obs_mean", "obs_std", "obs_m2", "env_steps"):
@@ -59,11 +60,10 @@ def test_more_workers_than_cores_runs_with_a_warning(tmp_path, tiny_config):
     assert f"--workers {workers} is more than the" in done.stderr
 
 
-def test_evaluate_scores_a_run_on_the_pool(full_run, tmp_path):
+def test_evaluate_scores_a_run_on_the_pool(full_run, tmp_path, ray_address):
     out = tmp_path / "eval.json"
-    done = run_cli(
-        "ars_dist.evaluate", str(full_run), "--episodes", "3", "--workers", "2", "--json", str(out)
-    )
+    args = ["--episodes", "3", "--workers", "2", "--json", str(out), "--address", ray_address]
+    done = run_cli("ars_dist.evaluate", str(full_run), *args)
     assert done.returncode == 0, done.stderr
     assert (
         "3 episodes, mean" in done.stdout and "not solved (the verdict needs >= 100 episodes)" in done.stdout
@@ -71,8 +71,8 @@ def test_evaluate_scores_a_run_on_the_pool(full_run, tmp_path):
     assert out.exists() and '"episodes"' in out.read_text()
 
 
-def test_evaluate_scores_the_walker_on_the_hardcore_course():
-    hardcore = ["--env", "BipedalWalkerHardcore-v3"]
+def test_evaluate_scores_the_walker_on_the_hardcore_course(ray_address):
+    hardcore = ["--env", "BipedalWalkerHardcore-v3", "--address", ray_address]
     done = run_cli("ars_dist.evaluate", "pretrained", *hardcore, "--episodes", "2", "--workers", "2")
     assert done.returncode == 0, done.stderr
     # The normal course's walker meets the first obstacle and falls (it scores ~-86 there).

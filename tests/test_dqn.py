@@ -172,25 +172,19 @@ def test_the_greedy_policy_pickles_and_runs_on_the_shared_pool():
 
 
 @pytest.fixture(scope="module")
-def cluster(local_ray) -> str:
-    """The module's embedded Ray, which the CLI runs join: one Ray start, not one per run."""
-    return local_ray.get_runtime_context().gcs_address
-
-
-@pytest.fixture(scope="module")
-def cli_run(cluster, tmp_path_factory) -> Path:
+def cli_run(ray_address, tmp_path_factory) -> Path:
     """A 2-episode run through the CLI, then --resume to 4: real Ray, one actor."""
     tmp = tmp_path_factory.mktemp("dqn")
     config = tmp / "tiny.yaml"
     config.write_text(yaml.safe_dump(TINY))
     run_dir = tmp / "run"
     first = run_cli(
-        "dqn.run", "--config", str(config), "--episodes", "2", "--out", str(run_dir), "--address", cluster
+        "dqn.run", "--config", str(config), "--episodes", "2", "--out", str(run_dir), "--address", ray_address
     )
     assert first.returncode == 0, first.stderr
     assert "DQN: 100%" in first.stderr and "training actor pid" in first.stderr
     second = run_cli(
-        "dqn.run", "--resume", str(run_dir), "--episodes", "4", "--no-progress", "--address", cluster
+        "dqn.run", "--resume", str(run_dir), "--episodes", "4", "--no-progress", "--address", ray_address
     )
     assert second.returncode == 0, second.stderr
     assert "4 episodes (2 this session" in second.stdout

@@ -115,12 +115,13 @@ def _running(pid: int) -> bool:
 def test_sigterm_stops_a_run_like_ctrl_c_and_leaves_no_ray_behind(tmp_path, tool):
     """`kill` and `ray job stop` send SIGTERM: the run says how to resume and shuts its Ray down."""
     run_dir = tmp_path / "run"
+    config = tmp_path / "tiny.yaml"
     if tool == "ars_dist.run":
-        config = tmp_path / "tiny.yaml"
         config.write_text(yaml.safe_dump(TINY))
         args = ["--config", str(config), "--iterations", "1000"]
-    else:
-        args = ["--episodes", "100000", "--seed", "0"]
+    else:  # short episodes and chunks, so its first metrics row comes within a second of training
+        config.write_text(yaml.safe_dump({"max_episode_steps": 40, "batch_episodes": 2}))
+        args = ["--config", str(config), "--episodes", "100000", "--seed", "0"]
     metrics = run_dir / "metrics.csv"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     env.pop("RAY_ADDRESS", None)

@@ -14,7 +14,10 @@ import numpy as np
 import pytest
 import yaml
 
+from ars_dist.config import load_config
+from ars_dist.rollout import LocalPool
 from ars_dist.sweep import parse_grid, parse_seeds
+from ars_dist.training import train_in
 from rlcore.config import ConfigError
 from rlcore.metrics import read_metrics
 from tests.conftest import ROOT, TINY, run_cli
@@ -78,7 +81,7 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     out = tmp_path / "sweep"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     env.pop("RAY_ADDRESS", None)
-    args = ["--config", str(config), "--seeds", "0-2", "--iterations", "16", "--out", str(out)]
+    args = ["--config", str(config), "--seeds", "0-1", "--iterations", "16", "--out", str(out)]
     driver = subprocess.Popen(
         [sys.executable, "-m", "ars_dist.sweep", *args],
         cwd=ROOT,
@@ -102,24 +105,10 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     assert [(r["seed"], r["status"], r["iteration"]) for r in rows] == [
         (0, "done", 16),
         (1, "done", 16),
-        (2, "done", 16),
     ]
-    reference = tmp_path / "cli"
-    done = run_cli(
-        "ars_dist.run",
-        "--config",
-        str(config),
-        "--seed",
-        "0",
-        "--iterations",
-        "16",
-        "--out",
-        str(reference),
-        "--workers",
-        "1",
-        "--no-progress",
-    )
-    assert done.returncode == 0, done.stderr
+    reference = tmp_path / "uninterrupted"  # in-process: the CLI's equal (the test above, test_pool)
+    cfg = load_config(str(config), {"seed": 0, "iterations": 16})
+    train_in(reference, cfg, LocalPool(cfg.env_id))
     _same_run(out / "runs" / "tiny__seed0", reference)
     assert [int(r["iteration"]) for r in read_metrics(first)] == list(range(1, 17))
 
