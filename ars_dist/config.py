@@ -43,6 +43,7 @@ PHASE_KEYS = (
     "reward_clip",
     "reward_shift",
     "action_cost",
+    "rollouts_per_direction",
 )
 
 
@@ -97,6 +98,13 @@ class ARSConfig:
     noise_std_decay: float = option(1.0, "v at iteration i is noise_std * noise_std_decay**i")
     max_episode_steps: int | None = option(
         None, "training episode cap; null uses the env's own limit (evaluation always does)"
+    )
+    rollouts_per_direction: int = option(
+        1,
+        "training episodes of theta + v delta (and, on the same env seeds, of theta - v delta) per "
+        "direction, whose mean returns are r+ and r-: more than 1 lowers the noise of a direction's "
+        "returns from the env (a rare fall) at k times the env steps; the first uses the direction's "
+        "env seed, the others seeds derived from it (rlcore.seeds.REPEAT)",
     )
     fall_penalty: float | None = option(
         None,
@@ -360,6 +368,10 @@ def _check_values(cfg: ARSConfig) -> None:
         f"restart_env_steps: must be >= 1 or null, got {cfg.restart_env_steps}",
     )
     require(cfg.max_restarts >= 0, f"max_restarts: must be >= 0, got {cfg.max_restarts}")
+    require(
+        cfg.rollouts_per_direction >= 1,
+        f"rollouts_per_direction: must be >= 1, got {cfg.rollouts_per_direction}",
+    )
     require(cfg.directions_per_task >= 1, f"directions_per_task: must be >= 1, got {cfg.directions_per_task}")
 
 

@@ -223,6 +223,7 @@ class Trainer:
             shaping,
             cfg.fast_env,
             self.mirror,
+            cfg.rollouts_per_direction,
         )
         tasks = [(k, int(d), int(e)) for k, (d, e) in enumerate(zip(direction_seeds, env_seeds, strict=True))]
         started = time.perf_counter()

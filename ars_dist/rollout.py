@@ -19,6 +19,7 @@ from ars_dist.policy import LinearPolicy
 from rlcore.envs import Mirror, Policy, rollout
 from rlcore.evaluation import EpisodeResult, EpisodeRunner
 from rlcore.fastwalker import make_fast_walker
+from rlcore.seeds import REPEAT, seeds
 
 
 class DirectionResult(NamedTuple):
@@ -81,6 +82,7 @@ class DirectionParams:
         shaping: training-only reward shaping (None: the env's reward).
         fast_env: step BipedalWalker's bit-identical faster class (:mod:`rlcore.fastwalker`).
         mirror: make every direction symmetric under this mirror (None: no symmetry).
+        rollouts: episodes per side of a direction, r+ and r- their means (rollouts_per_direction).
     """
 
     theta: np.ndarray
@@ -92,6 +94,12 @@ class DirectionParams:
     shaping: RewardShaping | None = None
     fast_env: bool = False
     mirror: Mirror | None = None
+    rollouts: int = 1
+
+
+def _mean(values: list[float]) -> float:
+    """The mean, and a single value exactly itself (so one rollout per direction keeps its bits)."""
+    return values[0] if len(values) == 1 else sum(values) / len(values)
 
 
 class DirectionRunner(EpisodeRunner):
@@ -132,17 +140,21 @@ class DirectionRunner(EpisodeRunner):
         max_steps = min(params.max_steps or self.info.max_episode_steps, self.info.max_episode_steps)
         for index, direction_seed, env_seed in tasks:
             delta = params.noise_std * direction(direction_seed, params.theta.shape, params.mirror)
+            env_seeds = [env_seed, *(int(s) for s in seeds(env_seed, REPEAT, 0, params.rollouts - 1))]
             returns, raws, steps, stat = [], [], 0, None
             for theta in (params.theta + delta, params.theta - delta):
                 policy = LinearPolicy(theta, params.obs_mean, params.obs_std, self.low, self.high)
                 buffer = self._obs if params.collect_obs else None
-                ep = rollout(env, policy, env_seed, max_steps, params.shaping, buffer)
-                returns.append(ep.train_reward)
-                raws.append(ep.reward)
-                steps += ep.steps
-                if params.collect_obs:
-                    part = RunningStat.of(self._obs[: ep.steps])
-                    stat = part if stat is None else stat.merge(part)
+                episodes = []
+                for seed in env_seeds:
+                    ep = rollout(env, policy, seed, max_steps, params.shaping, buffer)
+                    episodes.append(ep)
+                    steps += ep.steps
+                    if params.collect_obs:
+                        part = RunningStat.of(self._obs[: ep.steps])
+                        stat = part if stat is None else stat.merge(part)
+                returns.append(_mean([ep.train_reward for ep in episodes]))
+                raws.append(_mean([ep.reward for ep in episodes]))
             results.append(DirectionResult(index, returns[0], returns[1], raws[0], raws[1], steps, stat))
         return results
 

@@ -11,8 +11,9 @@ from __future__ import annotations
 import numpy as np
 
 # ARS: an iteration's directions and training envs, its cheap evaluation, its full check, the
-# final check of a run's answer, the confirmation of a passed full check.
-TRAIN, EVAL, SOLVE, FINAL, CONFIRM = 0, 1, 2, 3, 4
+# final check of a run's answer, the confirmation of a passed full check; a direction's further
+# training episodes (rollouts_per_direction > 1), seeded from its env seed.
+TRAIN, EVAL, SOLVE, FINAL, CONFIRM, REPEAT = 0, 1, 2, 3, 4, 5
 # DQN: network initialization; an episode's env and exploration.
 DQN_INIT, DQN_EPISODE = 10, 11
 

@@ -27,17 +27,19 @@ TINY = {
 
 # TINY with training-only shaping, so the shaped path is inside every bit-identity check.
 TINY_SHAPED = {**TINY, "reward_clip": 1.0, "fall_penalty": -10.0, "action_cost": 0.01}
+# TINY_SHAPED with 2 rollouts per direction from its third iteration: train_tiny's config.
+TINY_REFERENCE = {**TINY_SHAPED, "phases": [{"from_iteration": 2, "rollouts_per_direction": 2}]}
 
 
 def train_tiny(pool, iterations: int = 3):
-    """TrainState after ``iterations`` of TINY (with shaping) on pool: the bit-identity reference."""
+    """TrainState after ``iterations`` of TINY_REFERENCE on pool: the bit-identity reference."""
     import numpy as np
 
     from ars_dist.checkpoint import TrainState
     from ars_dist.config import from_mapping
     from ars_dist.coordinator import Trainer
 
-    cfg = from_mapping(TINY_SHAPED)
+    cfg = from_mapping(TINY_REFERENCE)
     trainer = Trainer(cfg, pool, TrainState.initial(4, 24), -np.ones(4), np.ones(4))
     for _ in range(iterations):
         trainer.iterate()

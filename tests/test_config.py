@@ -55,6 +55,11 @@ def test_a_file_sets_a_subset_and_flags_override(tmp_path):
         ({"check_mean": 290}, "check_mean: must be >= solve_threshold=300.0"),
         ({"check_max_falls": 1.5}, "check_max_falls: must be in [0, 1]"),
         ({"confirm_episodes": -1}, "confirm_episodes: must be >= 0"),
+        ({"rollouts_per_direction": 0}, "rollouts_per_direction: must be >= 1"),
+        (
+            {"phases": [{"from_iteration": 2, "rollouts_per_direction": 0}]},
+            "rollouts_per_direction: must be >= 1",
+        ),
     ],
 )
 def test_bad_values_name_the_field(values, message):

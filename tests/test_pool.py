@@ -14,9 +14,9 @@ from ars_dist.coordinator import Trainer
 from ars_dist.pool import WorkerPool
 from ars_dist.rollout import LocalPool
 from rlcore.evaluation import evaluate_policy
-from tests.conftest import TINY_SHAPED, train_tiny
+from tests.conftest import TINY_REFERENCE, train_tiny
 
-CFG = from_mapping(TINY_SHAPED)
+CFG = from_mapping(TINY_REFERENCE)
 
 
 @pytest.fixture(scope="module")

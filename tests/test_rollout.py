@@ -71,6 +71,28 @@ def test_direction_results_carry_observation_statistics():
     assert runner.run_directions(no_stats, [(0, 3, 4)])[0].obs_stat is None
 
 
+def test_several_rollouts_per_direction_average_episodes_on_seeds_derived_from_its_env_seed():
+    from ars_dist.directions import direction
+    from rlcore.seeds import REPEAT, seeds
+
+    runner, env = DirectionRunner("BipedalWalker-v3"), make_env("BipedalWalker-v3")
+    theta, zero, one = np.random.default_rng(1).normal(scale=0.3, size=(4, 24)), np.zeros(24), np.ones(24)
+    env_seeds = [8, *(int(s) for s in seeds(8, REPEAT, 0, 2))]  # the task's env seed first
+    for rollouts in (1, 3):
+        params = DirectionParams(theta, zero, one, 0.1, True, 120, rollouts=rollouts)
+        [res] = runner.run_directions(params, [(0, 7, 8)])
+        steps = 0
+        for sign, r in ((1, res.r_plus), (-1, res.r_minus)):
+            policy = LinearPolicy(
+                theta + sign * 0.1 * direction(7, theta.shape), zero, one, -one[:4], one[:4]
+            )
+            episodes = [rollout(env, policy, e, 120) for e in env_seeds[:rollouts]]
+            assert r == sum(ep.reward for ep in episodes) / rollouts
+            steps += sum(ep.steps for ep in episodes)
+        assert res.obs_stat.count == res.steps == steps
+    assert len({ep.reward for ep in episodes}) == 3  # three different episodes
+
+
 @pytest.mark.parametrize(
     ("env_id", "message"), [("NoSuchEnv-v0", "cannot make"), ("CartPole-v1", "Discrete")]
 )
