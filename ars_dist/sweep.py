@@ -114,13 +114,23 @@ def plan(args: argparse.Namespace) -> list[Trial]:
         values, source = read_config_file(name, "ars_dist")
         label = Path(name).stem if name.endswith((".yaml", ".yml")) else name
         for point in grid:
-            tag = ",".join([label, *(f"{k}={v}" for k, v in point.items())])
+            # A value's "/" (a path to init from) would nest the run dir: "_" stands in for it.
+            tag = ",".join([label, *(f"{k}={v}".replace("/", "_") for k, v in point.items())])
             base = from_mapping(values, source=source)
             if point:
                 try:
                     base = from_mapping(point, base=base, source="--grid")
                 except ConfigError as exc:
                     raise ConfigError(f"--grid {tag}: {exc}") from None
+            # An unusable init is refused here; a usable one made absolute (trials run in dirs of their own).
+            if base.init is not None:
+                info = describe_env(base.env_id)
+                try:
+                    checkpoint.initial_state(base, info.n_act, info.n_obs)
+                except ConfigError as exc:
+                    raise ConfigError(f"{tag}: init: {exc}") from None
+                init = str(checkpoint.resolve(base.init).resolve())
+                base = from_mapping({"init": init}, base=base, source="--grid")
             for seed in seeds:
                 flags = {"seed": seed, **{k: v for k, v in budget.items() if v is not None}}
                 cfg = from_mapping(flags, base=base, source="flags")
@@ -128,8 +138,11 @@ def plan(args: argparse.Namespace) -> list[Trial]:
                 run_dir = str(args.out.resolve() / "runs" / f"{tag}__seed{seed}")
                 trials.append(Trial(tag, seed, cfg.to_dict(), run_dir))
     names = [t.name for t in trials]
-    if len(set(names)) != len(names):
-        raise ConfigError("--config: the same config is given twice")
+    twice = next((n for n in names if names.count(n) > 1), None)
+    if twice is not None:
+        raise ConfigError(
+            f"--config/--grid: two trials would both be {twice!r} (a config or value given twice)"
+        )
     for env_id in {t.values["env_id"] for t in trials}:
         describe_env(env_id)
     return trials

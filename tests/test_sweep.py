@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -158,6 +159,27 @@ def test_a_sweep_dir_is_not_overwritten_and_resume_needs_a_sweep(tmp_path):
     assert (out / "sweep.json").read_text() == before and sorted(p.name for p in out.iterdir()) == [
         "sweep.json"
     ]
+
+
+def test_a_grid_over_checkpoint_paths_names_flat_run_dirs_and_refuses_two_equal_trials(tmp_path):
+    from ars_dist.checkpoint import pretrained_path
+    from ars_dist.sweep import parser, plan
+
+    config = tmp_path / "tiny.yaml"
+    config.write_text(yaml.safe_dump(TINY))
+    flags = ["--config", str(config), "--out", str(tmp_path / "sweep"), "--grid"]
+    [trial] = plan(parser().parse_args([*flags, "init=pretrained"]))
+    assert trial.name == "tiny,init=pretrained__seed0" and trial.values["init"] == str(pretrained_path())
+    walker = tmp_path / "a" / "best.npz"
+    walker.parent.mkdir()
+    shutil.copy(pretrained_path(), walker)
+    [trial] = plan(parser().parse_args([*flags, f"init={walker}"]))
+    assert trial.name == f"tiny,init={str(walker).replace('/', '_')}__seed0"
+    assert Path(trial.run_dir).parent == (tmp_path / "sweep" / "runs").resolve()
+    with pytest.raises(ConfigError, match=r"init: .*missing\.npz"):  # before anything is written
+        plan(parser().parse_args([*flags, f"init={walker.parent / 'missing.npz'}"]))
+    with pytest.raises(ConfigError, match="two trials would both be 'tiny__seed0'"):
+        plan(parser().parse_args(["--config", str(config), str(config), "--out", "sweep"]))
 
 
 def test_seed_errors_are_config_errors():
