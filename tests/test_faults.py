@@ -156,7 +156,7 @@ def test_sigterm_stops_a_run_like_ctrl_c_and_leaves_no_ray_behind(tmp_path, tool
                 os.kill(pid, signal.SIGKILL)
 
 
-def test_a_killed_driver_resumes_bit_identically(tmp_path):
+def test_a_killed_driver_resumes_bit_identically(tmp_path, ray_address):
     iterations = 12
     config = tmp_path / "tiny.yaml"
     config.write_text(yaml.safe_dump(TINY))
@@ -190,7 +190,7 @@ def test_a_killed_driver_resumes_bit_identically(tmp_path):
                 pass
     done_before = checkpoint.load(run_dir / "checkpoint.npz")[0].iteration
     assert 3 <= done_before < iterations
-    resumed = run_cli("ars_dist.run", "--resume", str(run_dir), "--no-progress")
+    resumed = run_cli("ars_dist.run", "--resume", str(run_dir), "--no-progress", "--address", ray_address)
     assert resumed.returncode == 0, resumed.stderr
     cfg = from_mapping({**TINY, "iterations": iterations})
     trainer = Trainer(cfg, LocalPool(cfg.env_id), TrainState.initial(4, 24), -np.ones(4), np.ones(4))
