@@ -3,6 +3,7 @@
     python -m ars_dist.sweep --config default --seeds 0-9 --out runs/sweep [--grid step_size=0.02,0.04]
                              [--iterations N] [--max-env-steps S] [--workers-per-trial 1] [--address ADDR]
     python -m ars_dist.sweep --resume runs/sweep
+    python -m ars_dist.sweep --status runs/sweep   # where each trial stands, while it runs or after a stop
 
 Every trial is the run ``python -m ars_dist.run --config C --seed S`` would make (same code, same
 run dir contents, the same final theta bit for bit) with its own pool of
@@ -35,6 +36,7 @@ from rlcore.cli import OneLineParser, check_new_run_dir, fail, key_help, positiv
 from rlcore.config import ConfigError, read_config_file
 from rlcore.envs import describe_env
 from rlcore.files import atomic_write_bytes
+from rlcore.metrics import read_metrics
 
 log = logging.getLogger("ars_dist")
 SPEC = "sweep.json"
@@ -176,10 +178,20 @@ def run_trial(config: dict[str, Any]) -> None:
 
 
 def row_of(trial: Trial, status: str) -> dict[str, Any]:
-    """A trial's row of the results table, read from its run dir's result.json."""
+    """A trial's row of the results table, read from its run dir's result.json; for a run that
+    has not ended, its progress so far from metrics.csv (no check, so solved stays empty)."""
     row: dict[str, Any] = dict.fromkeys(COLUMNS, None) | {"config": trial.config, "seed": trial.seed}
     row["status"] = status
     path = Path(trial.run_dir) / "result.json"
+    metrics = Path(trial.run_dir) / "metrics.csv"
+    if not path.is_file() and metrics.is_file() and (rows := read_metrics(metrics)):
+        evals = [float(r["eval/reward_mean"]) for r in rows if r.get("eval/reward_mean")]
+        row |= {
+            "iteration": int(rows[-1]["iteration"]),
+            "env_steps": int(rows[-1]["env_steps"]),
+            "training_seconds": round(float(rows[-1]["wall_seconds"]), 1),
+            "best_eval": round(max(evals), 2) if evals else None,
+        }
     if path.is_file():
         result = json.loads(path.read_text())
         row |= {
@@ -250,6 +262,12 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, metavar="DIR", help="sweep directory (default runs/sweep__{time})")
     p.add_argument("--resume", type=Path, metavar="DIR", help="restore the stopped sweep in DIR")
     p.add_argument(
+        "--status",
+        type=Path,
+        metavar="DIR",
+        help="print where each trial of the sweep in DIR stands (running or stopped); runs nothing",
+    )
+    p.add_argument(
         "--address",
         metavar="ADDR",
         help="join a Ray cluster (auto, host:port, ray://...); default: embedded Ray",
@@ -259,17 +277,12 @@ def parser() -> argparse.ArgumentParser:
 
 def prepare(args: argparse.Namespace) -> tuple[Path, list[Trial], int]:
     """(out, trials, workers per trial) of a new sweep, or of the one to restore; writes nothing."""
-    if args.resume is not None:
-        given = [f for f in ("config", "grid", "iterations", "max_env_steps", "out") if getattr(args, f)]
-        if given or args.seeds != ["0"] or args.workers_per_trial != 1:
-            raise ConfigError("--resume restores a sweep as it was planned: drop the other sweep flags")
-        path = args.resume / SPEC
-        try:
-            spec = json.loads(path.read_text())
-            trials = [Trial(**t) for t in spec["trials"]]
-        except (OSError, ValueError, KeyError, TypeError):
-            raise ConfigError(f"--resume: {args.resume} holds no readable sweep ({SPEC})") from None
-        return args.resume, trials, int(spec["workers_per_trial"])
+    for flag in ("resume", "status"):
+        if getattr(args, flag) is not None:
+            given = [f for f in ("config", "grid", "iterations", "max_env_steps", "out") if getattr(args, f)]
+            if given or args.seeds != ["0"] or args.workers_per_trial != 1 or (args.resume and args.status):
+                raise ConfigError(f"--{flag} takes the sweep as it was planned: drop the other sweep flags")
+            return read_spec(getattr(args, flag), f"--{flag}")
     import time
 
     args.config = args.config or ["default"]
@@ -279,6 +292,31 @@ def prepare(args: argparse.Namespace) -> tuple[Path, list[Trial], int]:
     return args.out, trials, args.workers_per_trial
 
 
+def write_spec(out: Path, trials: list[Trial], workers: int, argv: list[str]) -> None:
+    """OUT/sweep.json: the planned trials, which --resume and --status read back."""
+    out.mkdir(parents=True, exist_ok=True)
+    spec = {"trials": [asdict(t) for t in trials], "workers_per_trial": workers, "argv": argv}
+    atomic_write_bytes(out / SPEC, json.dumps(spec, indent=1).encode())
+
+
+def read_spec(out: Path, flag: str) -> tuple[Path, list[Trial], int]:
+    """(out, trials, workers per trial) of the sweep planned in out; one-line ConfigError if none."""
+    try:
+        spec = json.loads((out / SPEC).read_text())
+        return out, [Trial(**t) for t in spec["trials"]], int(spec["workers_per_trial"])
+    except (OSError, ValueError, KeyError, TypeError):
+        raise ConfigError(f"{flag}: {out} holds no readable sweep ({SPEC})") from None
+
+
+def progress(trials: list[Trial]) -> list[dict[str, Any]]:
+    """Every trial's row as its run dir stands: done, unfinished (running or stopped) or not begun."""
+    rows = [row_of(t, "") for t in trials]
+    for r in rows:  # only result.json says solved; metrics.csv alone, an iteration
+        begun = "not begun" if r["iteration"] is None else "unfinished"
+        r["status"] = "done" if r["solved"] is not None else begun
+    return rows
+
+
 def sweep(out: Path, trials: list[Trial], workers: int, resume: bool) -> list[dict[str, Any]]:
     """Runs (or restores) the trials on Tune in the connected Ray; returns the results rows."""
     from ray import tune
@@ -286,6 +324,9 @@ def sweep(out: Path, trials: list[Trial], workers: int, resume: bool) -> list[di
     trainable = tune.with_resources(run_trial, tune.PlacementGroupFactory([{}] + [{"CPU": 1}] * workers))
     storage = str(out.resolve())
     if resume and tune.Tuner.can_restore(out.resolve() / "tune"):
+        # Restoring, Tune reads every trial's metrics and warns, with a traceback line each, for
+        # every trial that had not begun; our rows come from the run dirs, so that is no news.
+        logging.getLogger("ray.tune.analysis.experiment_analysis").setLevel(logging.ERROR)
         tuner = tune.Tuner.restore(storage + "/tune", trainable, resume_unfinished=True, restart_errored=True)
     else:
         specs = [{"trial": asdict(t), "workers": workers} for t in trials]
@@ -332,6 +373,11 @@ def main(argv: list[str] | None = None) -> int:
         out, trials, workers = prepare(args)
     except ConfigError as exc:
         return fail(str(exc))
+    if args.status is not None:
+        rows = progress(trials)
+        print(markdown(rows), end="")
+        print(f"{sum(r['status'] == 'done' for r in rows)} of {len(rows)} trials done; sweep dir {out}")
+        return 0
     from rlcore.cluster import connect
 
     try:
@@ -339,9 +385,7 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         return fail(str(exc))
     if args.resume is None:
-        out.mkdir(parents=True, exist_ok=True)
-        spec = {"trials": [asdict(t) for t in trials], "workers_per_trial": workers, "argv": sys.argv[1:]}
-        atomic_write_bytes(out / SPEC, json.dumps(spec, indent=1).encode())
+        write_spec(out, trials, workers, sys.argv[1:])
     print(f"{len(trials)} trials, {workers} rollout workers each, on {where}; sweep dir {out}", flush=True)
     import ray
 

@@ -82,7 +82,9 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     out = tmp_path / "sweep"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     env.pop("RAY_ADDRESS", None)
-    args = ["--config", str(config), "--seeds", "0-1", "--iterations", "16", "--out", str(out)]
+    # 2 workers a trial: one trial at a time, so the second has not begun when the sweep stops
+    args = ["--config", str(config), "--seeds", "0-1", "--iterations", "16", "--workers-per-trial", "2"]
+    args += ["--out", str(out)]
     driver = subprocess.Popen(
         [sys.executable, "-m", "ars_dist.sweep", *args],
         cwd=ROOT,
@@ -99,9 +101,10 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     _, stderr = driver.communicate(timeout=120)
     assert driver.returncode == 130, stderr
     assert f"continue with: python -m ars_dist.sweep --resume {out}" in stderr
-    assert len(read_metrics(first)) < 16
+    assert len(read_metrics(first)) < 16 and not (out / "runs" / "tiny__seed1" / "metrics.csv").exists()
     resumed = run_cli("ars_dist.sweep", "--resume", str(out))
     assert resumed.returncode == 0, resumed.stderr
+    assert "Failed to fetch metrics" not in resumed.stderr  # Tune's warning for the trial not begun
     rows = json.loads((out / "results.json").read_text())
     assert [(r["seed"], r["status"], r["iteration"]) for r in rows] == [
         (0, "done", 16),
@@ -155,7 +158,7 @@ def test_a_sweep_dir_is_not_overwritten_and_resume_needs_a_sweep(tmp_path):
     bad = run_cli("ars_dist.sweep", "--resume", str(out))
     assert bad.returncode == 2 and f"--resume: {out} holds no readable sweep" in bad.stderr
     both = run_cli("ars_dist.sweep", "--resume", str(out), "--seeds", "3")
-    assert both.returncode == 2 and "drop the other sweep flags" in both.stderr
+    assert both.returncode == 2 and "--resume takes the sweep as it was planned: drop" in both.stderr
     assert (out / "sweep.json").read_text() == before and sorted(p.name for p in out.iterdir()) == [
         "sweep.json"
     ]
@@ -180,6 +183,34 @@ def test_a_grid_over_checkpoint_paths_names_flat_run_dirs_and_refuses_two_equal_
         plan(parser().parse_args([*flags, f"init={walker.parent / 'missing.npz'}"]))
     with pytest.raises(ConfigError, match="two trials would both be 'tiny__seed0'"):
         plan(parser().parse_args(["--config", str(config), str(config), "--out", "sweep"]))
+
+
+def test_status_shows_where_each_trial_stands_and_writes_nothing(full_run, tmp_path):
+    from ars_dist.sweep import parser, plan, write_spec
+
+    config = tmp_path / "tiny.yaml"
+    config.write_text(yaml.safe_dump(TINY))
+    out = tmp_path / "sweep"
+    trials = plan(parser().parse_args(["--config", str(config), "--seeds", "0-2", "--out", str(out)]))
+    write_spec(out, trials, 1, [])
+    shutil.copytree(full_run, trials[0].run_dir)  # a finished run (4 iterations)
+    stopped = Path(trials[1].run_dir)  # what a run stopped after its first 2 iterations leaves
+    stopped.mkdir(parents=True)
+    lines = (full_run / "metrics.csv").read_text().splitlines(keepends=True)
+    (stopped / "metrics.csv").write_text("".join(lines[:3]))
+    before = sorted(p for p in out.rglob("*"))
+    done = run_cli("ars_dist.sweep", "--status", str(out))
+    assert done.returncode == 0, done.stderr
+    rows = {line.split(" | ")[1]: line for line in done.stdout.splitlines() if line.startswith("| tiny")}
+    result = json.loads((full_run / "result.json").read_text())
+    assert rows["0"].startswith(f"| tiny | 0 | done | False | 4 | {result['env_steps']} |")
+    second = read_metrics(stopped / "metrics.csv")[-1]
+    assert rows["1"].startswith(f"| tiny | 1 | unfinished | - | 2 | {second['env_steps']} |")
+    assert rows["2"] == "| tiny | 2 | not begun | - | - | - | - | - | - | - |"
+    assert "1 of 3 trials done" in done.stdout and sorted(out.rglob("*")) == before
+    bad = run_cli("ars_dist.sweep", "--status", str(tmp_path))
+    assert bad.returncode == 2
+    assert bad.stderr == f"error: --status: {tmp_path} holds no readable sweep (sweep.json)\n"
 
 
 def test_seed_errors_are_config_errors():
