@@ -40,7 +40,8 @@ def test_a_run_dir_means_its_answer(full_run):
         ars_dist.load_policy(full_run / "missing.npz")
 
 
-def test_train_from_python_is_the_cli_run_and_evaluate_scores_it(full_run, tmp_path):
+def test_train_from_python_is_the_cli_run_and_evaluate_scores_it(full_run, tmp_path, local_ray):
+    # local_ray: in a process that already runs Ray, as a notebook does, both use that Ray
     result = ars_dist.train(dict(TINY), workers=2, iterations=4, out=tmp_path / "run")
     assert result.iteration == 4 and not result.solved and result.answer == "best.npz"
     with np.load(tmp_path / "run" / "checkpoint.npz") as a, np.load(full_run / "checkpoint.npz") as b:
@@ -53,3 +54,4 @@ def test_train_from_python_is_the_cli_run_and_evaluate_scores_it(full_run, tmp_p
     policy = ars_dist.load_policy(tmp_path / "run")
     expected = LocalPool("BipedalWalker-v3").run_episodes(policy, [int(s) for s in distinct_seeds(4, 3)])
     assert list(summary.episodes) == expected and not summary.solved
+    assert local_ray.is_initialized()  # the caller's Ray is left running
