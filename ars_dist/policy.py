@@ -22,8 +22,8 @@ def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     ``a @ b`` goes to BLAS, which picks its kernels by CPU (with FMA or without, summing in
     another order), so its last bits differ between machines; a run of a chaotic env that uses
     it then diverges (another user's laptop, or a cluster whose nodes differ). An elementwise
-    product and numpy's own sum are the same IEEE operations in the same order everywhere (and
-    on a 4x24 policy faster than BLAS's call).
+    product and numpy's own sum are the same IEEE operations in the same order everywhere, at a
+    few microseconds more than BLAS's call on a 4x24 policy (a few percent of an env step).
     """
     return np.add.reduce(a.reshape(a.shape + (1,) * (b.ndim - 1)) * b, axis=a.ndim - 1)
 
