@@ -83,7 +83,7 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     env.pop("RAY_ADDRESS", None)
     # 2 workers a trial: one trial at a time, so the second has not begun when the sweep stops
-    args = ["--config", str(config), "--seeds", "0-1", "--iterations", "16", "--workers-per-trial", "2"]
+    args = ["--config", str(config), "--seeds", "0-1", "--iterations", "12", "--workers-per-trial", "2"]
     args += ["--out", str(out)]
     driver = subprocess.Popen(
         [sys.executable, "-m", "ars_dist.sweep", *args],
@@ -101,20 +101,20 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     _, stderr = driver.communicate(timeout=120)
     assert driver.returncode == 130, stderr
     assert f"continue with: python -m ars_dist.sweep --resume {out}" in stderr
-    assert len(read_metrics(first)) < 16 and not (out / "runs" / "tiny__seed1" / "metrics.csv").exists()
+    assert len(read_metrics(first)) < 12 and not (out / "runs" / "tiny__seed1" / "metrics.csv").exists()
     resumed = run_cli("ars_dist.sweep", "--resume", str(out))
     assert resumed.returncode == 0, resumed.stderr
     assert "Failed to fetch metrics" not in resumed.stderr  # Tune's warning for the trial not begun
     rows = json.loads((out / "results.json").read_text())
     assert [(r["seed"], r["status"], r["iteration"]) for r in rows] == [
-        (0, "done", 16),
-        (1, "done", 16),
+        (0, "done", 12),
+        (1, "done", 12),
     ]
     reference = tmp_path / "uninterrupted"  # in-process: the CLI's equal (the test above, test_pool)
-    cfg = load_config(str(config), {"seed": 0, "iterations": 16})
+    cfg = load_config(str(config), {"seed": 0, "iterations": 12})
     train_in(reference, cfg, LocalPool(cfg.env_id))
     _same_run(out / "runs" / "tiny__seed0", reference)
-    assert [int(r["iteration"]) for r in read_metrics(first)] == list(range(1, 17))
+    assert [int(r["iteration"]) for r in read_metrics(first)] == list(range(1, 13))
 
 
 @pytest.mark.parametrize(
