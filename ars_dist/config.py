@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 from ars_dist.update import FITNESS_CHOICES
 from rlcore.config import ConfigError, ConfigKind, check_type, option, require
-from rlcore.envs import MIRRORS, mirror, reward_threshold
+from rlcore.envs import HULL_ANGLES, MIRRORS, hull_angle, mirror, reward_threshold
 
 if TYPE_CHECKING:
     from rlcore.evaluation import EvalSummary
@@ -43,6 +43,7 @@ PHASE_KEYS = (
     "reward_clip",
     "reward_shift",
     "action_cost",
+    "hull_angle_cost",
     "rollouts_per_direction",
 )
 
@@ -119,6 +120,12 @@ class ARSConfig:
         0.0,
         "training only: subtracted from every step's reward per unit of the action's L1 norm (after "
         "clipping), on top of the env's own charge (BipedalWalker's: 0.028 per unit of torque)",
+    )
+    hull_angle_cost: float = option(
+        0.0,
+        "training only: subtracted from every step's reward times the square of the hull's angle "
+        "(radians) the step ends in (BipedalWalker's observation 0): the env charges a lean only "
+        "by its change, so a gait that leans 0.6 rad all the way pays nothing for it",
     )
     eval_every: int = option(10, "cheap evaluation of the current policy every N iterations (0: never)")
     eval_episodes: int = option(10, "episodes of the cheap evaluation (unmodified reward)")
@@ -277,6 +284,7 @@ class ARSConfig:
             or self.reward_clip is not None
             or self.reward_shift != 0.0
             or self.action_cost != 0.0
+            or self.hull_angle_cost != 0.0
         )
 
 
@@ -354,6 +362,12 @@ def _check_values(cfg: ARSConfig) -> None:
         f"reward_clip: must be > 0 or null, got {cfg.reward_clip}",
     )
     require(cfg.action_cost >= 0, f"action_cost: must be >= 0, got {cfg.action_cost}")
+    require(cfg.hull_angle_cost >= 0, f"hull_angle_cost: must be >= 0, got {cfg.hull_angle_cost}")
+    require(
+        cfg.hull_angle_cost == 0 or hull_angle(cfg.env_id) is not None,
+        f"hull_angle_cost: {cfg.env_id} has no known hull angle (rlcore.envs.HULL_ANGLES has "
+        f"{', '.join(sorted(HULL_ANGLES))})",
+    )
     require(cfg.eval_every >= 0, f"eval_every: must be >= 0, got {cfg.eval_every}")
     require(cfg.eval_episodes >= 1, f"eval_episodes: must be >= 1, got {cfg.eval_episodes}")
     require(

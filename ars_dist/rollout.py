@@ -16,7 +16,7 @@ from ars_dist.config import ARSConfig
 from ars_dist.directions import direction
 from ars_dist.normalizer import RunningStat
 from ars_dist.policy import LinearPolicy
-from rlcore.envs import Mirror, Policy, rollout
+from rlcore.envs import Mirror, Policy, hull_angle, rollout
 from rlcore.evaluation import EpisodeResult, EpisodeRunner
 from rlcore.fastwalker import make_fast_walker
 from rlcore.seeds import REPEAT, seeds
@@ -50,22 +50,35 @@ class RewardShaping:
     clip: float | None = None
     shift: float = 0.0
     action_cost: float = 0.0
+    hull_angle_cost: float = 0.0
+    hull_angle: int = 0  # the hull angle's index in the observation
 
     @classmethod
     def from_config(cls, cfg: ARSConfig) -> RewardShaping | None:
         if not cfg.shaped:
             return None
-        return cls(cfg.fall_penalty, cfg.reward_clip, cfg.reward_shift, cfg.action_cost)
+        index = hull_angle(cfg.env_id)  # None only where validation refuses a hull_angle_cost
+        return cls(
+            cfg.fall_penalty,
+            cfg.reward_clip,
+            cfg.reward_shift,
+            cfg.action_cost,
+            cfg.hull_angle_cost,
+            0 if index is None else index,
+        )
 
-    def __call__(self, reward: float, fell: bool, action: np.ndarray) -> float:
+    def __call__(self, reward: float, fell: bool, action: np.ndarray, obs: np.ndarray) -> float:
         """A step's training reward: the step of a fall gets fall_penalty (unclipped), other steps
-        are clipped; then the shift, and action_cost times the action's L1 norm off."""
+        are clipped; then the shift, action_cost times the action's L1 norm off and
+        hull_angle_cost times the square of the hull angle the step ends in."""
         if self.fall_penalty is not None and fell:
             reward = self.fall_penalty
         elif self.clip is not None:
             reward = min(max(reward, -self.clip), self.clip)
         if self.action_cost:
             reward -= self.action_cost * float(np.abs(action).sum())
+        if self.hull_angle_cost:
+            reward -= self.hull_angle_cost * float(obs[self.hull_angle]) ** 2
         return reward + self.shift
 
 

@@ -179,7 +179,7 @@ def _shaping(cfg: ARSConfig) -> str:
         return "none"
     return (
         f"fall_penalty={cfg.fall_penalty}, reward_clip={cfg.reward_clip}, reward_shift={cfg.reward_shift}, "
-        f"action_cost={cfg.action_cost}"
+        f"action_cost={cfg.action_cost}, hull_angle_cost={cfg.hull_angle_cost}"
     )
 
 

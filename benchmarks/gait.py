@@ -11,8 +11,10 @@ that reaches the flag the return is ~364 minus its torque charge, and the charge
 of steps, is the margin between 300 and 310+: a walker that reaches the flag in 1500 steps at
 0.027 per step scores ~323. The script prints, per policy, the mean return, steps, the torque
 charge (per episode and per step), their sum (the progress term, less 5 x the hull angle), and
-the episodes that fell or ran out of time (1600 steps) before the flag, and how far along the
-course the episodes ended (0: the start, 1: the flag). ``--env BipedalWalkerHardcore-v3`` runs
+the episodes that fell or ran out of time (1600 steps) before the flag, how far along the
+course the episodes ended (0: the start, 1: the flag), and the hull's lean: its angle
+(observation 0, radians) averaged over every step, whose square ``hull_angle_cost`` charges in
+training (the env's own reward charges the angle only by its change). ``--env BipedalWalkerHardcore-v3`` runs
 the same account on the Hardcore course (2000 steps). Writes ``benchmarks/results/gait.json``
 (``gait_{ENV}.json`` for another env).
 """
@@ -36,14 +38,17 @@ ENV_ID = "BipedalWalker-v3"
 TORQUE_CHARGE = 0.00035 * 80  # gymnasium's BipedalWalker: per unit of |a_i| per step
 
 
-class TorqueMeter:
-    """A rollout "shaping" that leaves the reward alone and adds up the env's torque charge."""
+class Meter:
+    """A rollout "shaping" that leaves the reward alone and adds up the env's torque charge and
+    the hull's angle (observation 0, radians) and its square after each step."""
 
     def __init__(self) -> None:
-        self.charge = 0.0
+        self.charge = self.angle = self.angle_sq = 0.0
 
-    def __call__(self, reward: float, fell: bool, action: np.ndarray) -> float:
+    def __call__(self, reward: float, fell: bool, action: np.ndarray, obs: np.ndarray) -> float:
         self.charge += TORQUE_CHARGE * float(np.abs(np.clip(action, -1.0, 1.0)).sum())
+        self.angle += float(obs[0])
+        self.angle_sq += float(obs[0]) ** 2
         return reward
 
 
@@ -63,12 +68,13 @@ def gait(source: str, episode_seeds: np.ndarray, env_id: str = ENV_ID) -> dict[s
     limit = env.spec.max_episode_steps if env.spec and env.spec.max_episode_steps else 1600
     rows = []
     for seed in episode_seeds:
-        meter = TorqueMeter()
+        meter = Meter()
         ep = rollout(env, policy, int(seed), limit, meter)
         timed_out = not ep.fell and ep.steps >= limit
-        rows.append((ep.reward, ep.steps, meter.charge, ep.fell, timed_out, course_share(env)))
+        lean = (meter.angle / ep.steps, meter.angle_sq / ep.steps)
+        rows.append((ep.reward, ep.steps, meter.charge, ep.fell, timed_out, course_share(env), *lean))
     env.close()
-    reward, steps, charge, fell, timed_out, course = (
+    reward, steps, charge, fell, timed_out, course, angle, angle_sq = (
         np.array(col, dtype=float) for col in zip(*rows, strict=True)
     )
     return {
@@ -83,6 +89,8 @@ def gait(source: str, episode_seeds: np.ndarray, env_id: str = ENV_ID) -> dict[s
         "time_outs": int(timed_out.sum()),
         "course_reached": float(course.mean()),
         "course_reached_min": float(course.min()),
+        "hull_angle_mean": float(angle.mean()),
+        "hull_angle_rms": float(np.sqrt(angle_sq.mean())),
     }
 
 
@@ -103,12 +111,12 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         return fail(str(exc))
     header = ("return", "steps", "torque", "/step", "sum")
-    print(f"{'source':40s} " + " ".join(f"{h:>7s}" for h in header) + " falls timeouts course")
+    print(f"{'source':40s} " + " ".join(f"{h:>7s}" for h in header) + " falls timeouts course   lean")
     for r in results:
         print(
             f"{str(r['source'])[-40:]:40s} {r['return']:7.1f} {r['steps']:7.0f} {r['torque_charge']:7.1f} "
             f"{r['torque_charge_per_step']:7.4f} {r['return_plus_charge']:7.1f} {r['falls']:5d} "
-            f"{r['time_outs']:8d} {r['course_reached']:6.2f}"
+            f"{r['time_outs']:8d} {r['course_reached']:6.2f} {r['hull_angle_mean']:6.3f}"
         )
     RESULTS.mkdir(exist_ok=True)
     record = {"env_id": args.env, "episodes": args.episodes, "seed": args.seed, "results": results}

@@ -51,6 +51,17 @@ _BIPEDAL = Mirror((2, 3, 0, 1), (0, 1, 2, 3, 9, 10, 11, 12, 13, 4, 5, 6, 7, 8, *
 MIRRORS = {"BipedalWalker-v3": _BIPEDAL, "BipedalWalkerHardcore-v3": _BIPEDAL}
 
 
+# The observation that is the hull's angle (radians, upright 0), which a posture cost in
+# training charges: BipedalWalker's reward counts the angle only by its change over a step (a
+# potential), so a gait that walks leaning far forward pays nothing for it.
+HULL_ANGLES = {"BipedalWalker-v3": 0, "BipedalWalkerHardcore-v3": 0}
+
+
+def hull_angle(env_id: str) -> int | None:
+    """The index of the env's hull angle in its observation, if we know it (:data:`HULL_ANGLES`)."""
+    return HULL_ANGLES.get(env_id)
+
+
 def mirror(env_id: str) -> Mirror | None:
     """The env's left-right mirror, if we know one (:data:`MIRRORS`)."""
     return MIRRORS.get(env_id)
@@ -160,14 +171,14 @@ def rollout(
     policy: Policy,
     seed: int,
     max_steps: int,
-    shaping: Callable[[float, bool, np.ndarray], float] | None = None,
+    shaping: Callable[[float, bool, np.ndarray, np.ndarray], float] | None = None,
     obs_buffer: np.ndarray | None = None,
 ) -> Episode:
     """Runs one episode of at most max_steps; fills obs_buffer[:steps] with the observations acted on.
 
     Args:
-        shaping: training only: maps (step reward, fell on this step, action) to the step's
-            training reward.
+        shaping: training only: maps (step reward, fell on this step, action, the observation
+            the step ended in) to the step's training reward.
     """
     inner = env.unwrapped
     fall = fall_reward(env)
@@ -185,7 +196,7 @@ def rollout(
         steps += 1
         reward += r
         fell = terminated and (fall is None or r == fall)
-        train_reward += shaping(r, fell, action) if shaping is not None else r
+        train_reward += shaping(r, fell, action, obs) if shaping is not None else r
         if terminated or truncated:
             break
     return Episode(float(reward), float(train_reward), steps, fell)

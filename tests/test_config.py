@@ -60,6 +60,12 @@ def test_a_file_sets_a_subset_and_flags_override(tmp_path):
             {"phases": [{"from_iteration": 2, "rollouts_per_direction": 0}]},
             "rollouts_per_direction: must be >= 1",
         ),
+        ({"hull_angle_cost": -0.1}, "hull_angle_cost: must be >= 0"),
+        (
+            {"env_id": "Hopper-v5", "phases": [{"when_eval_above": 5, "hull_angle_cost": 0.5}]},
+            "hull_angle_cost: Hopper-v5 has no known hull angle (rlcore.envs.HULL_ANGLES has "
+            "BipedalWalker-v3, BipedalWalkerHardcore-v3)",
+        ),
     ],
 )
 def test_bad_values_name_the_field(values, message):

@@ -67,6 +67,7 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert 355 < r["return_plus_charge"] < 370 and r["torque_charge"] > 20
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
     assert r["course_reached_min"] > 0.99  # at the flag
+    assert abs(r["hull_angle_mean"]) < 0.1 and r["hull_angle_rms"] < 0.15  # it walks upright
 
 
 def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small():

@@ -48,18 +48,38 @@ def test_rollout_matches_the_wrapped_gymnasium_env():
 
 def test_reward_shaping_is_training_only():
     shaping = RewardShaping(fall_penalty=-5.0, clip=1.0, shift=-0.1)
-    still = np.zeros(4)
-    assert shaping(-100.0, True, still) == pytest.approx(-5.1)  # the fall step gets fall_penalty, unclipped
-    assert shaping(-100.0, False, still) == pytest.approx(-1.1)
-    assert shaping(0.3, False, still) == pytest.approx(0.2)
+    still, obs = np.zeros(4), np.full(24, 0.5)
+    assert shaping(-100.0, True, still, obs) == pytest.approx(-5.1)  # a fall: fall_penalty, unclipped
+    assert shaping(-100.0, False, still, obs) == pytest.approx(-1.1)
+    assert shaping(0.3, False, still, obs) == pytest.approx(0.2)
     costly = RewardShaping(clip=1.0, action_cost=0.5)
-    assert costly(3.0, False, np.array([0.5, -1.0, 0.0, 0.25])) == pytest.approx(1.0 - 0.5 * 1.75)
+    assert costly(3.0, False, np.array([0.5, -1.0, 0.0, 0.25]), obs) == pytest.approx(1.0 - 0.5 * 1.75)
+    upright = RewardShaping(hull_angle_cost=2.0, hull_angle=1)
+    assert upright(0.3, False, still, np.array([9.0, -0.5])) == pytest.approx(0.3 - 2.0 * 0.25)
     runner = DirectionRunner("BipedalWalker-v3")
     params = DirectionParams(np.zeros((4, 24)), np.zeros(24), np.ones(24), 0.03, True, 200, shaping)
     [res] = runner.run_directions(params, [(0, 1, 2)])
     assert res.r_plus != res.raw_plus  # the training return is shaped, the raw one is not
     [ep] = runner.run_episodes(_policy(0), [2])
     assert ep.reward == rollout(make_env("BipedalWalker-v3"), _policy(0), 2, 1600).reward
+
+
+def test_the_hull_angle_cost_charges_the_square_of_observation_0_after_each_step():
+    cfg = from_mapping({"hull_angle_cost": 0.5, "reward_clip": 1.0})
+    shaping = RewardShaping.from_config(cfg)
+    theta = 0.3 * np.random.default_rng(5).standard_normal((4, 24))
+    policy = LinearPolicy(theta, np.zeros(24), np.ones(24), -np.ones(4), np.ones(4))
+    ours = rollout(make_env("BipedalWalker-v3"), policy, 8, 300, shaping)
+    env = make_env("BipedalWalker-v3")  # by hand: the same episode on gymnasium's own loop
+    obs, _ = env.reset(seed=8)
+    expected, clipped, done, steps = 0.0, 0.0, False, 0
+    while not done and steps < 300:
+        obs, r, terminated, truncated, _ = env.step(policy.act(obs))
+        clipped += min(max(float(r), -1.0), 1.0)
+        expected += min(max(float(r), -1.0), 1.0) - 0.5 * float(obs[0]) ** 2
+        steps, done = steps + 1, terminated or truncated
+    assert ours.steps == steps and ours.train_reward == pytest.approx(expected, abs=1e-9)
+    assert ours.train_reward < clipped - 1e-3  # the hull was not upright all the way
 
 
 def test_direction_results_carry_observation_statistics():
