@@ -14,9 +14,9 @@ charge (per episode and per step), their sum (the progress term, less 5 x the hu
 the episodes that fell or ran out of time (1600 steps) before the flag, how far along the
 course the episodes ended (0: the start, 1: the flag), and the hull's lean: its angle
 (observation 0, radians) averaged over every step, whose square ``hull_angle_cost`` charges in
-training (the env's own reward charges the angle only by its change). ``--env BipedalWalkerHardcore-v3`` runs
-the same account on the Hardcore course (2000 steps). Writes ``benchmarks/results/gait.json``
-(``gait_{ENV}.json`` for another env).
+training (the env's own reward charges the angle only by its change). ``--env
+BipedalWalkerHardcore-v3`` runs the same account on the Hardcore course (2000 steps). Writes
+``benchmarks/results/gait.json`` (``gait_{ENV}.json`` for another env).
 """
 
 from __future__ import annotations

@@ -53,7 +53,7 @@ MIRRORS = {"BipedalWalker-v3": _BIPEDAL, "BipedalWalkerHardcore-v3": _BIPEDAL}
 
 # The observation that is the hull's angle (radians, upright 0), which a posture cost in
 # training charges: BipedalWalker's reward counts the angle only by its change over a step (a
-# potential), so a gait that walks leaning far forward pays nothing for it.
+# potential), so a gait that walks leaning far over pays nothing for it.
 HULL_ANGLES = {"BipedalWalker-v3": 0, "BipedalWalkerHardcore-v3": 0}
 
 
