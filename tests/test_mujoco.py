@@ -38,7 +38,7 @@ def test_a_hopper_rollout_does_not_depend_on_history():
 def test_a_hopper_that_terminates_before_the_limit_fell_on_its_last_step():
     flags: list[bool] = []
 
-    def record(reward: float, fell: bool, action: np.ndarray) -> float:
+    def record(reward: float, fell: bool, action: np.ndarray, obs: np.ndarray) -> float:
         flags.append(fell)
         return reward
 
