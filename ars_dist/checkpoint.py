@@ -36,6 +36,9 @@ _KEYS = (
 
 
 PRETRAINED = "pretrained"
+# The walker that shipped before the default trained one: its long, steady episodes are what
+# the throughput benchmarks and the fast step's tests measure with (docs/reproducing.md).
+LAST_MILE = "BipedalWalker-v3_last_mile"
 # A run dir's files, in the order that names its answer: the policy that passed the full
 # check, else the best cheap evaluation, else the latest state.
 ANSWERS = ("solved.npz", "best.npz", "checkpoint.npz")
@@ -72,15 +75,27 @@ class TrainState:
         return cls(np.zeros((n_act, n_obs)), RunningStat.empty(n_obs))
 
 
-def pretrained_path(env_id: str = "BipedalWalker-v3") -> Path:
-    """The policy that ships in the package for env_id."""
-    return Path(str(resources.files("ars_dist") / "pretrained" / f"{env_id}.npz"))
+def pretrained_path(name: str = "BipedalWalker-v3") -> Path:
+    """A policy that ships in the package: ``ars_dist/pretrained/{name}.npz``."""
+    return Path(str(resources.files("ars_dist") / PRETRAINED / f"{name}.npz"))
+
+
+def shipped() -> list[str]:
+    """The names of the policies that ship in the package."""
+    return sorted(p.stem for p in pretrained_path().parent.glob("*.npz"))
 
 
 def resolve(source: str | Path) -> Path:
-    """The checkpoint file a source names: a .npz, a run dir (its answer, see ANSWERS) or 'pretrained'."""
-    if str(source) == PRETRAINED:
+    """The checkpoint file a source names: a .npz, a run dir (its answer, see ANSWERS),
+    'pretrained' (the walker the default trains) or 'pretrained:NAME' (another shipped policy)."""
+    text = str(source)
+    if text == PRETRAINED:
         return pretrained_path()
+    if text.startswith(PRETRAINED + ":"):
+        name = text.removeprefix(PRETRAINED + ":")
+        if name not in shipped():
+            raise CheckpointError(f"{text}: no such shipped policy (shipped: {', '.join(shipped())})")
+        return pretrained_path(name)
     path = Path(source)
     if path.is_dir():
         for name in ANSWERS:

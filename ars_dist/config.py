@@ -67,7 +67,7 @@ class ARSConfig:
     init: str | None = option(
         None,
         "a new run starts from this checkpoint's theta and observation statistics (a .npz, a run dir or "
-        "'pretrained'); null: the zero policy",
+        "'pretrained[:NAME]', a shipped policy); null: the zero policy",
     )
     normalize_observations: bool = option(
         True, "V2 (true) or V1 (false) of Mania et al.: state normalization"

@@ -29,7 +29,9 @@ from rlcore.video import record_video
 def parser() -> argparse.ArgumentParser:
     p = OneLineParser(prog="python -m ars_dist.evaluate", description=__doc__.splitlines()[0])
     p.add_argument(
-        "target", metavar="RUN_DIR_OR_CHECKPOINT", help="a run dir, a .npz checkpoint, or 'pretrained'"
+        "target",
+        metavar="RUN_DIR_OR_CHECKPOINT",
+        help="a run dir, a .npz checkpoint, or 'pretrained[:NAME]' (a shipped policy)",
     )
     p.add_argument(
         "--episodes", type=positive_int, default=100, metavar="N", help="evaluation episodes (default 100)"

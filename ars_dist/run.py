@@ -54,8 +54,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--init",
         metavar="CHECKPOINT",
-        help="start a new run from a checkpoint's theta and statistics (.npz, run dir or 'pretrained'); "
-        "'zero': the zero policy, even where the config names a checkpoint",
+        help="start a new run from a checkpoint's theta and statistics (.npz, run dir or "
+        "'pretrained[:NAME]'); 'zero': the zero policy, even where the config names a checkpoint",
     )
     p.add_argument(
         "--out", type=Path, metavar="DIR", help="run directory (default runs/{env}__ars__{seed}__{time})"

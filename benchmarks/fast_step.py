@@ -3,13 +3,14 @@
     python benchmarks/fast_step.py [--repeats 5] [--episodes 5]
 
 Each repeat runs the same episodes (env seeds 0..episodes-1, at most 1600 steps, the shipped
-pretrained walker, so episodes are ~1400 steps long) on a fresh env of each class, alternating
-the classes episode by episode (gymnasium first on even repeats, ours first on odd ones), so that
-the other jobs of a shared machine slow both alike. Two rates per repeat: env steps per second of
-``env.step`` alone, and of the whole loop (reset, policy, step) as a rollout worker runs it. The
-ratio of the medians, and each repeat's own ratio, are the result; absolute rates depend on the
-machine's load. Each repeat also checks that both classes gave the same steps and the same
-return. Writes ``benchmarks/results/fast_step.json``.
+last-mile walker, ``pretrained:BipedalWalker-v3_last_mile``, so episodes are ~1480 steps long)
+on a fresh env of each class, alternating the classes episode by episode (gymnasium first on
+even repeats, ours first on odd ones), so that the other jobs of a shared machine slow both
+alike. Two rates per repeat: env steps per second of ``env.step`` alone, and of the whole loop
+(reset, policy, step) as a rollout worker runs it. The ratio of the medians, and each repeat's
+own ratio, are the result; absolute rates depend on the machine's load. Each repeat also checks
+that both classes gave the same steps and the same return. Writes
+``benchmarks/results/fast_step.json``.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from rlcore.fastwalker import FastBipedalWalker
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = Path(__file__).parent / "results"
-PRETRAINED = ROOT / "ars_dist" / "pretrained" / "BipedalWalker-v3.npz"
+PRETRAINED = ROOT / "ars_dist" / "pretrained" / "BipedalWalker-v3_last_mile.npz"
 MAX_STEPS = 1600
 CLASSES = {"gymnasium": BipedalWalker, "fast": FastBipedalWalker}
 

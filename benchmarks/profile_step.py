@@ -2,15 +2,15 @@
 
     python benchmarks/profile_step.py [--episodes 20] [--checkpoint PATH]
 
-Runs ``ars_dist.rollout.rollout`` (exactly the loop a worker runs) with the shipped pretrained
-walker, first without a profiler (the real microseconds per step) and then under cProfile, and
-splits the profiled time into: Box2D's physics step (``b2World.Step``), the 10 lidar ray casts
-(``RayCast`` and its Python callback), the env clipping each motor's scalar action with
-``np.clip``, the rest of the env's Python ``step`` (building the observation, the reward,
-contact bookkeeping), the policy (``LinearPolicy.act``), the fresh
-world and reset per episode, and our loop itself. cProfile slows Python calls more than C calls,
-so read the shares as a ranking, and the unprofiled microseconds per step as the total.
-Writes ``benchmarks/results/profile_step.json``.
+Runs ``ars_dist.rollout.rollout`` (exactly the loop a worker runs) with the shipped last-mile
+walker (``pretrained:BipedalWalker-v3_last_mile``), first without a profiler (the real
+microseconds per step) and then under cProfile, and splits the profiled time into: Box2D's
+physics step (``b2World.Step``), the 10 lidar ray casts (``RayCast`` and its Python callback),
+the env clipping each motor's scalar action with ``np.clip``, the rest of the env's Python
+``step`` (building the observation, the reward, contact bookkeeping), the policy
+(``LinearPolicy.act``), the fresh world and reset per episode, and our loop itself. cProfile
+slows Python calls more than C calls, so read the shares as a ranking, and the unprofiled
+microseconds per step as the total. Writes ``benchmarks/results/profile_step.json``.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ import time
 from pathlib import Path
 
 from ars_dist import checkpoint
-from ars_dist.checkpoint import pretrained_path
+from ars_dist.checkpoint import LAST_MILE, pretrained_path
 from ars_dist.policy import LinearPolicy
 from rlcore.envs import describe_env, make_env, rollout
 
@@ -61,7 +61,7 @@ def seconds(stats: pstats.Stats, name: str, file_suffix: str, kind: str) -> floa
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--episodes", type=int, default=20)
-    p.add_argument("--checkpoint", type=Path, default=pretrained_path())
+    p.add_argument("--checkpoint", type=Path, default=pretrained_path(LAST_MILE))
     args = p.parse_args()
     state, cfg = checkpoint.load(args.checkpoint)
     env = make_env(cfg.env_id)

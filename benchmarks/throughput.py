@@ -4,18 +4,19 @@
 
 Each regime is a config and a starting policy: ``study`` (the study's settings from the zero
 policy: h = b = 16, short falling episodes), ``default:K`` (the default config in its phase K;
-phase 0 from the zero policy, later phases from the pretrained walker's long episodes). For
-each repeat it runs, back to back, the very same iterations (same start state, seeds and
-episodes) in this process on a ``LocalPool`` and on W ``WorkerPool`` actors, after one warm-up
-iteration each, and takes env steps/s of both; efficiency is ``ours / (W * local)``. It also
-reports, per iteration, the tail (how long the first worker to run out of tasks waits for the
-last) and the coordinator's time outside rollouts; then Ray's cost per task (empty tasks) and
-the share of the machine's CPU that Ray's own processes (everything the driver started except
-the rollout workers) took during the pool's iterations. Each repeat also runs the same
-iterations in W plain processes side by side (no Ray, no driver): their steps/s over W x one
-process is the machine's own ceiling, set beside Ray's. Medians over repeats; results go to
-``benchmarks/results/throughput.json``. Measure on an otherwise idle machine: Ray runs its
-workers at nice 15, so any other process takes their CPU first.
+phase 0 from the zero policy, later phases from the long episodes of the last-mile walker,
+``pretrained:BipedalWalker-v3_last_mile``). For each repeat it runs, back to back, the very same
+iterations (same start state, seeds and episodes) in this process on a ``LocalPool`` and on W
+``WorkerPool`` actors, after one warm-up iteration each, and takes env steps/s of both;
+efficiency is ``ours / (W * local)``. It also reports, per iteration, the tail (how long the
+first worker to run out of tasks waits for the last) and the coordinator's time outside
+rollouts; then Ray's cost per task (empty tasks) and the share of the machine's CPU that Ray's
+own processes (everything the driver started except the rollout workers) took during the pool's
+iterations. Each repeat also runs the same iterations in W plain processes side by side (no Ray,
+no driver): their steps/s over W x one process is the machine's own ceiling, set beside Ray's.
+Medians over repeats; results go to ``benchmarks/results/throughput.json``. Measure on an
+otherwise idle machine: Ray runs its workers at nice 15, so any other process takes their CPU
+first.
 """
 
 from __future__ import annotations
@@ -55,7 +56,7 @@ def regime(name: str) -> tuple[ARSConfig, TrainState]:
     info = describe_env(cfg.env_id)
     if phase == 0:
         return cfg, TrainState.initial(info.n_act, info.n_obs)
-    state, _ = checkpoint.load(pretrained_path())
+    state, _ = checkpoint.load(pretrained_path(checkpoint.LAST_MILE))
     return cfg, TrainState(state.theta, state.obs)
 
 

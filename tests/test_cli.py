@@ -110,6 +110,7 @@ BAD_RUNS = [
     (["--resume", "{run}", "--seed", "3"], "--resume continues a run with its own config"),
     (["--resume", "{run}", "--init", "{run}"], "--resume continues a run with its own config"),
     (["--init", "{tmp}/nothing.npz"], "no such checkpoint file"),
+    (["--init", "pretrained:nope"], "pretrained:nope: no such shipped policy"),
     (["--init", "{corrupt}"], "corrupt or truncated checkpoint"),
     (
         ["--init", "{run}", "--config", "{cfg:env_id: MountainCarContinuous-v0}"],
@@ -151,6 +152,7 @@ def test_bad_input_is_one_line_exit_2_and_changes_nothing(full_run, tmp_path, ar
     ("target", "extra", "message"),
     [
         ("{tmp}/missing.npz", [], "no such checkpoint file"),
+        ("pretrained:nope", [], "pretrained:nope: no such shipped policy (shipped: BipedalWalker-v3, "),
         ("{tmp}", [], "run dir holds no checkpoint (solved.npz, best.npz, checkpoint.npz)"),
         ("{run}", ["--episodes", "0"], "--episodes: must be >= 1"),
         ("{run}", ["--video", "x.avi"], "--video: x.avi must end in .gif or .mp4"),

@@ -4,7 +4,7 @@ Each test steps a gymnasium env and a fast one in lockstep on the same actions t
 sequence of resets on the same env objects (a BipedalWalker's world outlives its episodes), and
 compares every observation (``np.array_equal``), reward (``==`` and type), terminated, truncated
 and info. Over 200 episodes in all: zero, uniformly random (outside [-1, 1] and special values),
-random and perturbed linear policies, and the shipped pretrained walker, on both terrains, with
+random and perturbed linear policies, and the shipped last-mile walker, on both terrains, with
 episodes that run to the time limit, end at the far end, fall, or are cut short by a reset.
 """
 
@@ -23,7 +23,9 @@ from gymnasium.envs.box2d.bipedal_walker import BipedalWalker
 from rlcore import fastwalker
 from rlcore.fastwalker import ENTRY_POINT, FastBipedalWalker, make_fast_walker
 
-PRETRAINED = Path(__file__).resolve().parents[1] / "ars_dist" / "pretrained" / "BipedalWalker-v3.npz"
+PRETRAINED = (
+    Path(__file__).resolve().parents[1] / "ars_dist" / "pretrained" / "BipedalWalker-v3_last_mile.npz"
+)
 IDS = {False: "BipedalWalker-v3", True: "BipedalWalkerHardcore-v3"}
 Policy = Callable[[np.ndarray], Any]
 

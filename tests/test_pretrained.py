@@ -2,51 +2,60 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
 import pytest
 
-from ars_dist.checkpoint import pretrained_path
+from ars_dist.checkpoint import LAST_MILE, CheckpointError, pretrained_path, resolve, shipped
 from ars_dist.config import from_json, load_config
 from rlcore.seeds import distinct_seeds
 from tests.conftest import run_cli
 
-# The shipped walker came from two CLI runs (docs/reproducing.md): `first_default` on seed 0,
-# then `last_mile --init pretrained --seed 300` from that walker, until the `default` of the
-# "every seed walks" issue ships a walker of its own.
-TRAINED_BY, TRAINED_SEED = "last_mile", 300
+# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the bundled `default`
+# on seed 2 from the zero policy (`make run ARGS="--seed 2"`), and `pretrained:LAST_MILE`,
+# `first_default` on seed 0 and then `last_mile --seed 300` from that walker (which shipped
+# at the default's path before; its stored init names it so).
+NOT_THETA = {"iterations", "max_env_steps", "init", "directions_per_task", "fast_env", "tensorboard"}
+TRAINED_BY = {"BipedalWalker-v3": ("default", 2, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
 
 
-def test_pretrained_is_plain_arrays_trained_by_a_bundled_config():
-    path = pretrained_path()
-    with np.load(path, allow_pickle=False) as ck:
+def test_the_shipped_policies_and_their_names():
+    assert shipped() == sorted(TRAINED_BY)
+    assert resolve("pretrained") == pretrained_path() == pretrained_path("BipedalWalker-v3")
+    assert resolve(f"pretrained:{LAST_MILE}") == pretrained_path(LAST_MILE)
+    with pytest.raises(CheckpointError, match="pretrained:x: no such shipped policy"):
+        resolve("pretrained:x")
+
+
+@pytest.mark.parametrize("name", sorted(TRAINED_BY))
+def test_a_shipped_walker_is_plain_arrays_trained_by_a_bundled_config(name):
+    config, seed, init = TRAINED_BY[name]
+    with np.load(pretrained_path(name), allow_pickle=False) as ck:
         assert ck["theta"].shape == (4, 24) and ck["obs_mean"].shape == ck["obs_std"].shape == (24,)
         stored = str(ck["config"])
-    bundled, trained_with = load_config(TRAINED_BY, {"seed": TRAINED_SEED}), from_json(stored)
-    assert str(trained_with.init).endswith("ars_dist/pretrained/BipedalWalker-v3.npz")  # --init pretrained
-    # Everything that shapes theta is that config's (iterations and logging may differ).
-    for key in (
-        "num_directions",
-        "top_directions",
-        "step_size",
-        "noise_std",
-        "seed",
-        "reward_clip",
-        "max_episode_steps",
-        "phases",
-        "sigma_rewards",
-        "normalize_observations",
-        "obs_std_floor",
-        "fall_penalty",
-        "reward_shift",
-        "step_size_decay",
-        "noise_std_decay",
-        "eval_every",
-        "eval_episodes",
-        "restart_env_steps",
-    ):
+    bundled, trained_with = load_config(config, {"seed": seed}), from_json(stored)
+    if init is None:
+        assert trained_with.init is None
+    else:  # --init pretrained, as it was then
+        assert str(trained_with.init).endswith(f"ars_dist/pretrained/{init}")
+    # Everything that shapes theta is that config's: all but the budget, the start (checked
+    # above) and how the work is split and logged (bit-identical either way).
+    for key in {f.name for f in dataclasses.fields(bundled)} - NOT_THETA:
         assert getattr(trained_with, key) == getattr(bundled, key), key
+
+
+@pytest.mark.slow
+def test_make_run_trains_the_shipped_walker(tmp_path):
+    """`make run ARGS="--seed 2"` (the default on seed 2, 2 workers) ends with the shipped walker,
+    bit for bit (about 35 minutes on 2 cores: `make test-all`)."""
+    args = ["--workers", "2", "--seed", "2", "--out", str(tmp_path / "run")]
+    done = run_cli("ars_dist.run", *args, timeout=4 * 3600)
+    assert done.returncode == 0, done.stderr
+    with np.load(tmp_path / "run" / "solved.npz") as ours, np.load(pretrained_path()) as shipped_walker:
+        for key in ("theta", "obs_mean", "obs_std", "iteration", "env_steps"):
+            assert np.array_equal(ours[key], shipped_walker[key]), key
 
 
 def test_pretrained_solves_over_100_episodes_on_the_pool():
@@ -67,7 +76,7 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert 355 < r["return_plus_charge"] < 370 and r["torque_charge"] > 20
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
     assert r["course_reached_min"] > 0.99  # at the flag
-    assert abs(r["hull_angle_mean"]) < 0.1 and r["hull_angle_rms"] < 0.15  # it walks upright
+    assert abs(r["hull_angle_mean"]) < 0.2  # it walks nearly upright (the default's others lean ~0.6)
 
 
 def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small():
@@ -75,7 +84,7 @@ def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small():
     from ars_dist.checkpoint import load_policy
     from rlcore.evaluation import EpisodeRunner
 
-    policy, env_id, threshold = load_policy(pretrained_path())
+    policy, env_id, threshold = load_policy(pretrained_path(LAST_MILE))
     runner = EpisodeRunner(env_id)
     sets = check_spread.check_sets(runner, policy, 2, 2, threshold)
     runner.close()
@@ -85,7 +94,7 @@ def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small():
     assert record["pooled"]["episodes"] == 4 and record["pooled"]["short_of_the_end"] == 0
     assert record["sets_passing"] == 2 and record["set_mean_std"] < 2
     assert check_spread.spread(sets, 330.0, 0.02)["sets_passing"] == 0
-    assert check_spread.main(["pretrained", "--max-falls", "3"]) == 2
+    assert check_spread.main([f"pretrained:{LAST_MILE}", "--max-falls", "3"]) == 2
 
 
 def test_the_account_on_hardcore_shows_where_the_walker_falls(tmp_path, monkeypatch):
