@@ -184,3 +184,28 @@ def test_training_arithmetic_is_the_same_bits_on_any_cpu(cpu):
         return done.stdout.strip()
 
     assert digest(**cpu) == digest()
+
+
+def test_the_averaged_answers_of_benchmarks_averaging_average_the_maps():
+    import benchmarks.averaging as averaging
+
+    rng = np.random.default_rng(0)
+    low, high = -np.ones(2), np.ones(2)
+
+    def random_policy() -> LinearPolicy:
+        return LinearPolicy(rng.normal(size=(2, 3)), rng.normal(size=3), rng.uniform(0.5, 2, 3), low, high)
+
+    policies = [random_policy()]
+    same = averaging.candidates(policies * 5)
+    obs = rng.normal(size=3)
+    for name in ("iterate", "ema", "last20"):
+        np.testing.assert_allclose(same[name].act(obs), policies[0].act(obs), rtol=1e-12)
+    more = [random_policy() for _ in range(24)]
+    policies += more
+    got = averaging.candidates(policies)
+    assert got["iterate"] is policies[-1]
+    np.testing.assert_allclose(got["last20"].weights, np.mean([p.weights for p in policies[-20:]], axis=0))
+    np.testing.assert_allclose(got["last20"].bias, np.mean([p.bias for p in policies[-20:]], axis=0))
+    ema = 0.9**24 * policies[0].bias + sum(0.1 * 0.9 ** (24 - k) * p.bias for k, p in enumerate(more, 1))
+    np.testing.assert_allclose(got["ema"].bias, ema)
+    assert policies[-1].weights is not got["ema"].weights  # the iterate is left as it was
