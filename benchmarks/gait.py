@@ -14,7 +14,9 @@ charge (per episode and per step), their sum (the progress term, less 5 x the hu
 the episodes that fell or ran out of time (1600 steps) before the flag, how far along the
 course the episodes ended (0: the start, 1: the flag), and the hull's lean: its angle
 (observation 0, radians) averaged over every step, whose square ``hull_angle_cost`` charges in
-training (the env's own reward charges the angle only by its change). ``--env
+training (the env's own reward charges the angle only by its change), and the saturation: the
+share of joint-steps whose pre-clip action lies beyond [-1, 1] and the excess per step (the sum
+over joints of |a| - 1 where it does), which the torque charge does not see. ``--env
 BipedalWalkerHardcore-v3`` runs the same account on the Hardcore course (2000 steps). Writes
 ``benchmarks/results/gait.json`` (``gait_{ENV}.json`` for another env).
 """
@@ -28,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from ars_dist.api import load_policy
+from ars_dist.policy import LinearPolicy, dot
 from rlcore.cli import OneLineParser, fail, positive_int
 from rlcore.config import ConfigError
 from rlcore.envs import make_env, rollout
@@ -52,6 +55,26 @@ class Meter:
         return reward
 
 
+class Saturation:
+    """Wraps a linear policy and adds up how far its pre-clip actions lie beyond the bounds."""
+
+    def __init__(self, policy: LinearPolicy) -> None:
+        self.policy = policy
+        self.saturated = 0
+        self.excess = 0.0
+
+    def reset(self, seed: int) -> None:
+        self.policy.reset(seed)
+        self.saturated, self.excess = 0, 0.0
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        raw = dot(self.policy.weights, obs) + self.policy.bias
+        action = self.policy.act(obs)
+        self.saturated += int((raw != action).sum())
+        self.excess += float(np.abs(raw - action).sum())
+        return action
+
+
 def course_share(env) -> float:
     """How far along the course the walker's hull is: 0 at the start, 1 at the flag."""
     from gymnasium.envs.box2d import bipedal_walker as bw
@@ -63,7 +86,8 @@ def course_share(env) -> float:
 
 def gait(source: str, episode_seeds: np.ndarray, env_id: str = ENV_ID) -> dict[str, float | str]:
     """Mean return, steps, torque charge and their sum over the episodes; falls, time-outs, course."""
-    policy = load_policy(source)
+    policy = Saturation(load_policy(source))
+    n_act = len(policy.policy.bias)
     env = make_env(env_id)
     limit = env.spec.max_episode_steps if env.spec and env.spec.max_episode_steps else 1600
     rows = []
@@ -72,9 +96,10 @@ def gait(source: str, episode_seeds: np.ndarray, env_id: str = ENV_ID) -> dict[s
         ep = rollout(env, policy, int(seed), limit, meter)
         timed_out = not ep.fell and ep.steps >= limit
         lean = (meter.angle / ep.steps, meter.angle_sq / ep.steps)
-        rows.append((ep.reward, ep.steps, meter.charge, ep.fell, timed_out, course_share(env), *lean))
+        sat = (policy.saturated / (ep.steps * n_act), policy.excess / ep.steps)
+        rows.append((ep.reward, ep.steps, meter.charge, ep.fell, timed_out, course_share(env), *lean, *sat))
     env.close()
-    reward, steps, charge, fell, timed_out, course, angle, angle_sq = (
+    reward, steps, charge, fell, timed_out, course, angle, angle_sq, saturated, excess = (
         np.array(col, dtype=float) for col in zip(*rows, strict=True)
     )
     return {
@@ -91,6 +116,8 @@ def gait(source: str, episode_seeds: np.ndarray, env_id: str = ENV_ID) -> dict[s
         "course_reached_min": float(course.min()),
         "hull_angle_mean": float(angle.mean()),
         "hull_angle_rms": float(np.sqrt(angle_sq.mean())),
+        "saturated_share": float(saturated.mean()),
+        "excess_per_step": float(excess.mean()),
     }
 
 
@@ -111,12 +138,14 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         return fail(str(exc))
     header = ("return", "steps", "torque", "/step", "sum")
-    print(f"{'source':40s} " + " ".join(f"{h:>7s}" for h in header) + " falls timeouts course   lean")
+    columns = " falls timeouts course   lean    sat excess"
+    print(f"{'source':40s} " + " ".join(f"{h:>7s}" for h in header) + columns)
     for r in results:
         print(
             f"{str(r['source'])[-40:]:40s} {r['return']:7.1f} {r['steps']:7.0f} {r['torque_charge']:7.1f} "
             f"{r['torque_charge_per_step']:7.4f} {r['return_plus_charge']:7.1f} {r['falls']:5d} "
-            f"{r['time_outs']:8d} {r['course_reached']:6.2f} {r['hull_angle_mean']:6.3f}"
+            f"{r['time_outs']:8d} {r['course_reached']:6.2f} {r['hull_angle_mean']:6.3f} "
+            f"{r['saturated_share']:6.3f} {r['excess_per_step']:6.3f}"
         )
     RESULTS.mkdir(exist_ok=True)
     record = {"env_id": args.env, "episodes": args.episodes, "seed": args.seed, "results": results}

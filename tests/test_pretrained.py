@@ -77,6 +77,7 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
     assert r["course_reached_min"] > 0.99  # at the flag
     assert abs(r["hull_angle_mean"]) < 0.2  # it walks nearly upright (the default's others lean ~0.6)
+    assert 0 < r["saturated_share"] < 0.2 and 0 < r["excess_per_step"] < 0.2  # rarely past the clip
 
 
 def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small():
