@@ -4,7 +4,8 @@ Arrays: ``theta`` (n_act, n_obs); ``obs_mean``, ``obs_std`` (n_obs,) such that
 ``action = clip(theta @ ((s - obs_mean) / obs_std), -1, 1)``; the normalizer's ``obs_count``
 and ``obs_m2``; the counters ``iteration``, ``env_steps``, ``wall_seconds``, ``best_eval``;
 ``phase_starts`` (the iteration each training phase begun so far began at), ``restarts`` and
-``restarted_at`` (how often the run restarted, and at how many env steps last), ``config``
+``restarted_at`` (how often the run restarted, and at how many env steps last),
+``replay_seeds`` (the env seeds the next iteration replays, see ``replay_falls``), ``config``
 (the run's config as JSON) and ``format_version``. Random state needs no saving:
 every seed is a pure function of (config seed, iteration), see :mod:`ars_dist.directions`.
 """
@@ -26,10 +27,11 @@ from rlcore.envs import describe_env, reward_threshold
 from rlcore.files import CheckpointError, atomic_write_bytes, stored_config
 
 # 2 added phase_starts, restarts and restarted_at (the last two default to 0 when absent);
-# version 1 files (fixed-iteration phases only, never restarted) still load.
+# version 1 files (fixed-iteration phases only, never restarted) still load. replay_seeds came
+# later within version 2: a file without it replays nothing.
 FORMAT_VERSION = 2
 SUPPORTED = (1, 2)
-_KEYS_2 = ("phase_starts", "restarts", "restarted_at")
+_KEYS_2 = ("phase_starts", "restarts", "restarted_at", "replay_seeds")
 _KEYS = (
     "format_version theta obs_mean obs_std obs_count obs_m2 iteration env_steps wall_seconds best_eval config"
 ).split()
@@ -58,6 +60,7 @@ class TrainState:
         phase_starts: the iteration at which each training phase begun so far began.
         restarts: how often the run has restarted from its start (see ``restart_env_steps``).
         restarted_at: env_steps at the last restart (0: never restarted).
+        replay_seeds: env seeds of the last iteration's directions that fell (``replay_falls``).
     """
 
     theta: np.ndarray
@@ -69,6 +72,7 @@ class TrainState:
     phase_starts: tuple[int, ...] = ()
     restarts: int = 0
     restarted_at: int = 0
+    replay_seeds: tuple[int, ...] = ()
 
     @classmethod
     def initial(cls, n_act: int, n_obs: int) -> TrainState:
@@ -123,6 +127,7 @@ def save(path: Path, state: TrainState, cfg: ARSConfig) -> None:
         phase_starts=np.array(state.phase_starts, dtype=np.int64),
         restarts=np.int64(state.restarts),
         restarted_at=np.int64(state.restarted_at),
+        replay_seeds=np.array(state.replay_seeds, dtype=np.int64),
         config=np.array(cfg.to_json()),
     )
     atomic_write_bytes(Path(path), buffer.getvalue())
@@ -174,6 +179,7 @@ def load(path: Path) -> tuple[TrainState, ARSConfig]:
         phase_starts,
         int(later.get("restarts", 0)),
         int(later.get("restarted_at", 0)),
+        tuple(int(s) for s in later.get("replay_seeds", ())),
     )
     return state, cfg
 

@@ -45,6 +45,7 @@ PHASE_KEYS = (
     "action_cost",
     "hull_angle_cost",
     "rollouts_per_direction",
+    "replay_falls",
 )
 
 
@@ -126,6 +127,12 @@ class ARSConfig:
         "training only: subtracted from every step's reward times the square of the hull's angle "
         "(radians) the step ends in (BipedalWalker's observation 0): the env charges a lean only "
         "by its change, so a gait that leans 0.6 rad all the way pays nothing for it",
+    )
+    replay_falls: int = option(
+        0,
+        "training only: up to N of an iteration's directions (the first ones) run on the env seeds "
+        "of the previous iteration's directions that had an episode end in a fall, in direction "
+        "order, so the terrains the policy trips on are tried again; 0: every env seed fresh",
     )
     eval_every: int = option(10, "cheap evaluation of the current policy every N iterations (0: never)")
     eval_episodes: int = option(10, "episodes of the cheap evaluation (unmodified reward)")
@@ -385,6 +392,10 @@ def _check_values(cfg: ARSConfig) -> None:
     require(
         cfg.rollouts_per_direction >= 1,
         f"rollouts_per_direction: must be >= 1, got {cfg.rollouts_per_direction}",
+    )
+    require(
+        0 <= cfg.replay_falls <= cfg.num_directions,
+        f"replay_falls: must be in [0, num_directions={cfg.num_directions}], got {cfg.replay_falls}",
     )
     require(cfg.directions_per_task >= 1, f"directions_per_task: must be >= 1, got {cfg.directions_per_task}")
 

@@ -1,8 +1,8 @@
 """The ARS training loop: seeds out, scalars and statistics back, the update on the coordinator.
 
-An iteration is a pure function of (theta, normalizer state, config, iteration number): the
-pool may run the directions on any workers in any order, results are put back in direction
-order before anything is computed from them.
+An iteration is a pure function of (theta, normalizer state, the env seeds it replays, config,
+iteration number): the pool may run the directions on any workers in any order, results are
+put back in direction order before anything is computed from them.
 """
 
 from __future__ import annotations
@@ -58,6 +58,8 @@ COLUMNS = (
     "train/step_size",
     "train/noise_std",
     "train/update_skipped",
+    "train/falls",
+    "train/replayed",
     "train/phase",
     "train/restarts",
     "eval/reward_mean",
@@ -146,6 +148,7 @@ class Trainer:
             phase_starts=(),
             restarts=state.restarts + 1,
             restarted_at=state.env_steps,
+            replay_seeds=(),
         )
 
     def iterate(self) -> dict[str, Any]:
@@ -155,6 +158,8 @@ class Trainer:
         state, i = self.state, self.state.iteration
         cfg, step_size, noise_std = self._schedule()
         direction_seeds, env_seeds = iteration_seeds(cfg.seed, i, cfg.num_directions)
+        replayed = state.replay_seeds[: cfg.replay_falls]
+        env_seeds[: len(replayed)] = replayed
         results, pool_seconds = self._rollouts(cfg, noise_std, direction_seeds, env_seeds)
         step = self._update(cfg, results, direction_seeds, step_size)
         steps = sum(r.steps for r in results)
@@ -164,6 +169,7 @@ class Trainer:
             obs=_merged_stats(state.obs, results, i, self.mirror),
             iteration=i + 1,
             env_steps=state.env_steps + steps,
+            replay_seeds=tuple(int(env_seeds[r.direction_index]) for r in results if r.falls),
         )
         elapsed = time.perf_counter() - started
         rewards = np.array([r.r_plus for r in results] + [r.r_minus for r in results])
@@ -177,6 +183,8 @@ class Trainer:
             "train/step_size": step_size,
             "train/noise_std": noise_std,
             "train/update_skipped": int(step.skipped),
+            "train/falls": sum(r.falls for r in results),
+            "train/replayed": len(replayed),
             "train/phase": len(state.phase_starts),
             "train/restarts": state.restarts,
             "time/iteration_seconds": elapsed,

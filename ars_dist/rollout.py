@@ -31,6 +31,7 @@ class DirectionResult(NamedTuple):
         raw_plus, raw_minus: the same episodes' unmodified env returns.
         steps: env steps of both rollouts.
         obs_stat: statistics of the observations both rollouts saw (None: V1, not collected).
+        falls: the direction's episodes (both sides) that ended in a fall.
     """
 
     direction_index: int
@@ -40,6 +41,7 @@ class DirectionResult(NamedTuple):
     raw_minus: float
     steps: int
     obs_stat: RunningStat | None
+    falls: int = 0
 
 
 @dataclass(frozen=True)
@@ -154,7 +156,7 @@ class DirectionRunner(EpisodeRunner):
         for index, direction_seed, env_seed in tasks:
             delta = params.noise_std * direction(direction_seed, params.theta.shape, params.mirror)
             env_seeds = [env_seed, *(int(s) for s in seeds(env_seed, REPEAT, 0, params.rollouts - 1))]
-            returns, raws, steps, stat = [], [], 0, None
+            returns, raws, steps, stat, falls = [], [], 0, None, 0
             for theta in (params.theta + delta, params.theta - delta):
                 policy = LinearPolicy(theta, params.obs_mean, params.obs_std, self.low, self.high)
                 buffer = self._obs if params.collect_obs else None
@@ -163,12 +165,15 @@ class DirectionRunner(EpisodeRunner):
                     ep = rollout(env, policy, seed, max_steps, params.shaping, buffer)
                     episodes.append(ep)
                     steps += ep.steps
+                    falls += ep.fell
                     if params.collect_obs:
                         part = RunningStat.of(self._obs[: ep.steps])
                         stat = part if stat is None else stat.merge(part)
                 returns.append(_mean([ep.train_reward for ep in episodes]))
                 raws.append(_mean([ep.reward for ep in episodes]))
-            results.append(DirectionResult(index, returns[0], returns[1], raws[0], raws[1], steps, stat))
+            results.append(
+                DirectionResult(index, returns[0], returns[1], raws[0], raws[1], steps, stat, falls)
+            )
         return results
 
 

@@ -101,7 +101,7 @@ def test_several_rollouts_per_direction_average_episodes_on_seeds_derived_from_i
     for rollouts in (1, 3):
         params = DirectionParams(theta, zero, one, 0.1, True, 120, rollouts=rollouts)
         [res] = runner.run_directions(params, [(0, 7, 8)])
-        steps = 0
+        steps = falls = 0
         for sign, r in ((1, res.r_plus), (-1, res.r_minus)):
             policy = LinearPolicy(
                 theta + sign * 0.1 * direction(7, theta.shape), zero, one, -one[:4], one[:4]
@@ -109,7 +109,9 @@ def test_several_rollouts_per_direction_average_episodes_on_seeds_derived_from_i
             episodes = [rollout(env, policy, e, 120) for e in env_seeds[:rollouts]]
             assert r == sum(ep.reward for ep in episodes) / rollouts
             steps += sum(ep.steps for ep in episodes)
+            falls += sum(ep.fell for ep in episodes)
         assert res.obs_stat.count == res.steps == steps
+        assert res.falls == falls > 0  # this random policy falls: every fallen episode is counted
     assert len({ep.reward for ep in episodes}) == 3  # three different episodes
 
 

@@ -13,6 +13,7 @@ from ars_dist import checkpoint
 from ars_dist.checkpoint import TrainState
 from ars_dist.config import from_mapping
 from ars_dist.coordinator import COLUMNS, Trainer
+from ars_dist.directions import iteration_seeds
 from ars_dist.normalizer import RunningStat
 from ars_dist.policy import normalization
 from ars_dist.rollout import DirectionResult, LocalPool
@@ -306,3 +307,43 @@ def test_a_run_that_plateaus_below_a_later_phase_restarts_with_its_phases(tmp_pa
     assert resumed.state.phase_starts == whole.state.phase_starts
     with pytest.raises(ConfigError, match=r"restart_phase: must be in \[1, 2\]"):
         from_mapping({**PLATEAU, "restart_phase": 3})
+
+
+class _FallingPool(_ScriptedPool):
+    """Rollouts where the directions on odd env seeds fall once; it records every task it ran."""
+
+    def __init__(self):
+        super().__init__(0)
+        self.tasks: list[list[tuple[int, int, int]]] = []
+
+    def run_directions(self, params, tasks):
+        self.tasks.append(list(tasks))
+        results = super().run_directions(params, tasks)
+        return [r._replace(falls=e % 2) for r, (_, _, e) in zip(results, tasks, strict=True)]
+
+
+def test_the_env_seeds_that_fell_are_replayed_next_iteration_and_survive_a_resume(tmp_path):
+    base = {**TINY_SHAPED, "num_directions": 6, "top_directions": 3, "iterations": 5, "eval_every": 0}
+    cfg = from_mapping({**base, "phases": [{"from_iteration": 2, "replay_falls": 2}]})
+    pool = _FallingPool()
+    trainer, _ = _train(cfg, tmp_path / "whole", pool=pool)
+    envs = [[e for _, _, e in tasks] for tasks in pool.tasks]
+    fresh = [[int(e) for e in iteration_seeds(cfg.seed, i, 6)[1]] for i in range(5)]
+    fell = [[e for e in es if e % 2] for es in envs]
+    assert envs[:2] == fresh[:2] and fell[0]  # before the phase: fresh seeds, though some fell
+    for i in range(2, 5):
+        replayed = fell[i - 1][:2]
+        assert envs[i] == replayed + fresh[i][len(replayed) :]  # the fallen terrains first
+    rows = read_metrics(tmp_path / "whole" / "metrics.csv")
+    assert [int(r["train/falls"]) for r in rows] == [len(f) for f in fell]
+    assert [int(r["train/replayed"]) for r in rows] == [0, 0] + [min(2, len(f)) for f in fell[1:4]]
+
+    _train(from_mapping({"iterations": 3}, base=cfg), tmp_path / "split", pool=_FallingPool())
+    state, stored = checkpoint.load(tmp_path / "split" / "checkpoint.npz")
+    assert state.replay_seeds == tuple(fell[2])
+    resumed_pool = _FallingPool()
+    resumed, _ = _train(from_mapping({"iterations": 5}, base=stored), tmp_path / "split", state, resumed_pool)
+    assert [[e for _, _, e in t] for t in resumed_pool.tasks] == envs[3:]
+    np.testing.assert_array_equal(resumed.state.theta, trainer.state.theta)
+    with pytest.raises(ConfigError, match=r"replay_falls: must be in \[0, num_directions=6\], got 7"):
+        from_mapping({**base, "replay_falls": 7})

@@ -1,0 +1,16 @@
+# Probe RF: W0c (W0 with the confirmation), and up to 8 of an iteration's directions replay the env
+# seeds of the previous iteration's directions that had a fall (replay_falls).
+tensorboard: false
+num_directions: 32
+top_directions: 16
+step_size: 0.02
+noise_std: 0.03
+check_mean: 310
+check_max_falls: 0.02
+confirm_episodes: 100
+replay_falls: 8
+iterations: 5000
+max_env_steps: 25000000
+phases:
+  - when_eval_above: 310
+    fall_penalty: -10.0
