@@ -1,0 +1,28 @@
+# Probe RF2: the default (V2) with replay_falls 8 from its last mile (an evaluation of 280) on:
+# the same run as the default's until then.
+tensorboard: false
+num_directions: 32
+top_directions: 16
+step_size: 0.04
+noise_std: 0.03
+reward_clip: 1.0
+max_episode_steps: 1200
+check_mean: 310
+check_max_falls: 0.02
+confirm_episodes: 100
+restart_env_steps: 6000000
+max_restarts: 3
+iterations: 5000
+max_env_steps: 25000000
+phases:
+  - when_eval_above: 100
+    reward_clip: null
+    max_episode_steps: 1000
+    noise_std: 0.05
+  - when_eval_above: 280
+    replay_falls: 8
+    step_size: 0.02
+    max_episode_steps: null
+    noise_std: 0.03
+  - when_eval_above: 310
+    fall_penalty: -10.0
