@@ -92,9 +92,10 @@ class ARSConfig:
     )
     fitness: str = option(
         "returns",
-        "what the update weighs directions by: 'returns' (the paper) or 'ranks', the centered ranks of "
+        "what the update weighs directions by: 'returns' (the paper); 'ranks', the centered ranks of "
         "the iteration's 2h returns (Salimans et al.'s fitness shaping: a fall's -100 counts as one "
-        "worst return, not as a hundred points)",
+        "worst return, not as a hundred points); or 'winsorized', the returns with those below the "
+        "median less 3 robust stds (1.4826 MAD) raised to that floor (a fall counts as a bad episode)",
     )
     step_size_decay: float = option(1.0, "alpha at iteration i is step_size * step_size_decay**i")
     noise_std_decay: float = option(1.0, "v at iteration i is noise_std * noise_std_decay**i")

@@ -20,6 +20,8 @@ from rlcore.cli import OneLineParser, fail, key_help, positive_int
 from rlcore.config import ConfigError
 from rlcore.envs import describe_env
 
+FITNESS_WORDS = {"ranks": "as centered ranks", "winsorized": "winsorized"}
+
 log = logging.getLogger("ars_dist")
 
 
@@ -158,7 +160,9 @@ def main(argv: list[str] | None = None) -> int:
                 where,
                 _shaping(cfg),
                 "; policy held symmetric under the env's leg swap (mirror)" if cfg.mirror else "",
-                "; the update weighs the returns' centered ranks (fitness)" if cfg.fitness == "ranks" else "",
+                f"; the update weighs the returns {FITNESS_WORDS[cfg.fitness]} (fitness)"
+                if cfg.fitness != "returns"
+                else "",
             )
             with _progress(cfg, state, args.no_progress) as on_iteration:
                 result = train_in(run_dir, cfg, pool, state, on_iteration)

@@ -1,6 +1,7 @@
 """The ARS update step (the study's Algorithm 2; Mania et al. 2018, Algorithm 1 V1/V2 and -t).
 
-r = the returns, or with ``fitness: ranks`` their centered ranks (Salimans et al. 2017)
+r = the returns, or with ``fitness: ranks`` their centered ranks (Salimans et al. 2017), or with
+    ``fitness: winsorized`` the returns with the low outliers (falls) raised to a robust floor
 sigma = std of the rewards named by ``sigma_rewards``
 keep the b directions with the largest max(r+_i, r-_i)
 theta <- theta + alpha / (b * sigma) * sum_i (r+_i - r-_i) * delta_i
@@ -37,7 +38,8 @@ def top_indices(r_plus: np.ndarray, r_minus: np.ndarray, top: int) -> np.ndarray
     return np.argsort(-np.maximum(r_plus, r_minus), kind="stable")[:top]
 
 
-FITNESS_CHOICES = ("returns", "ranks")
+FITNESS_CHOICES = ("returns", "ranks", "winsorized")
+WINSOR_K = 3.0  # robust stds below the median where a winsorized return is floored
 
 
 def centered_ranks(values: np.ndarray) -> np.ndarray:
@@ -46,6 +48,16 @@ def centered_ranks(values: np.ndarray) -> np.ndarray:
     ranks = np.empty(len(values))
     ranks[np.argsort(values, kind="stable")] = np.arange(len(values))
     return ranks / max(len(values) - 1, 1) - 0.5
+
+
+def winsorized(values: np.ndarray, k: float = WINSOR_K) -> np.ndarray:
+    """values with those below median - k * 1.4826 * MAD raised to that floor (values as they are
+    when the MAD is 0). 1.4826 * MAD is the std of normal data, found without the outliers: a
+    fall's -100 among returns a few points apart then counts as a bad episode of k stds, so it
+    neither sets the step's sigma nor outweighs every other direction's difference."""
+    median = np.median(values)
+    mad = np.median(np.abs(values - median))
+    return values if mad == 0 else np.maximum(values, median - k * 1.4826 * mad)
 
 
 def ars_step(
@@ -68,12 +80,14 @@ def ars_step(
         top: b, the number of directions kept.
         sigma_rewards: 'all' (std of all 2h rewards, the study), 'top' (the 2b kept,
             Mania et al.'s ARS) or 'none' (basic random search, sigma = 1).
-        fitness: 'returns' (the paper) or 'ranks': r+ and r- replaced by the centered ranks
-            of all 2h returns before the selection, sigma and the step.
+        fitness: 'returns' (the paper), or r+ and r- replaced before the selection, sigma and the
+            step by the centered ranks of all 2h returns ('ranks') or by the 2h returns
+            :func:`winsorized` ('winsorized').
     """
-    if fitness == "ranks":
-        ranked = centered_ranks(np.concatenate([r_plus, r_minus]))
-        r_plus, r_minus = ranked[: len(r_plus)], ranked[len(r_plus) :]
+    if fitness in ("ranks", "winsorized"):
+        both = np.concatenate([r_plus, r_minus])
+        both = centered_ranks(both) if fitness == "ranks" else winsorized(both)
+        r_plus, r_minus = both[: len(r_plus)], both[len(r_plus) :]
     elif fitness != "returns":
         raise ValueError(f"fitness: unknown {fitness!r}")
     best = top_indices(r_plus, r_minus, top)

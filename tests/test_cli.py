@@ -105,7 +105,7 @@ BAD_RUNS = [
     ),
     (
         ["--config", "{cfg:phases: [{when_eval_above: 100, fitness: rank}]}"],
-        "phases[0]: fitness: must be one of returns, ranks, got 'rank'",
+        "phases[0]: fitness: must be one of returns, ranks, winsorized, got 'rank'",
     ),
     (["--resume", "{run}", "--seed", "3"], "--resume continues a run with its own config"),
     (["--resume", "{run}", "--init", "{run}"], "--resume continues a run with its own config"),

@@ -12,7 +12,7 @@ import pytest
 from ars_dist.directions import direction, directions, iteration_seeds
 from ars_dist.normalizer import RunningStat
 from ars_dist.policy import LinearPolicy, dot
-from ars_dist.update import ars_step, centered_ranks, top_indices
+from ars_dist.update import ars_step, centered_ranks, top_indices, winsorized
 from rlcore.seeds import distinct_seeds, seeds
 
 CORE = [
@@ -79,6 +79,28 @@ def test_rank_fitness_step_depends_only_on_the_order_of_the_returns():
     by_hand = ars_step(theta, deltas, ranked[:6], ranked[6:], 0.1, 4, "all")
     np.testing.assert_array_equal(step.theta, by_hand.theta)
     assert not np.array_equal(step.theta, ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all").theta)
+
+
+def test_winsorized_returns_raise_only_the_low_outliers_to_a_robust_floor():
+    returns = np.array([300.0, 302.0, 298.0, 304.0, 150.0])  # median 300, MAD 2
+    floor = 300.0 - 3 * 1.4826 * 2
+    np.testing.assert_allclose(winsorized(returns), [300, 302, 298, 304, floor])
+    assert winsorized(returns, k=100.0)[-1] == 150.0
+    same = np.array([5.0, 5.0, 5.0, -100.0])  # MAD 0: no scale to floor by, left as they are
+    np.testing.assert_array_equal(winsorized(same), same)
+
+
+def test_winsorized_fitness_is_the_paper_step_on_winsorized_returns():
+    rng = np.random.default_rng(4)
+    theta, deltas = rng.normal(size=(2, 3)), rng.normal(size=(6, 2, 3))
+    r_plus, r_minus = 300 + rng.normal(size=6), 300 + rng.normal(size=6)
+    r_minus[2] = 120.0  # a fall on direction 2's - side
+    step = ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all", "winsorized")
+    floored = winsorized(np.concatenate([r_plus, r_minus]))
+    assert floored[8] > 290 and np.array_equal(np.delete(floored, 8), np.delete(np.r_[r_plus, r_minus], 8))
+    by_hand = ars_step(theta, deltas, floored[:6], floored[6:], 0.1, 4, "all")
+    np.testing.assert_array_equal(step.theta, by_hand.theta)
+    assert step.sigma == by_hand.sigma < ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all").sigma / 10
 
 
 def test_update_skips_when_all_rewards_equal():
@@ -209,3 +231,30 @@ def test_the_averaged_answers_of_benchmarks_averaging_average_the_maps():
     ema = 0.9**24 * policies[0].bias + sum(0.1 * 0.9 ** (24 - k) * p.bias for k, p in enumerate(more, 1))
     np.testing.assert_allclose(got["ema"].bias, ema)
     assert policies[-1].weights is not got["ema"].weights  # the iterate is left as it was
+
+
+def test_benchmarks_direction_signal_splits_a_step_into_its_falls_and_the_rest():
+    import benchmarks.direction_signal as signal
+
+    # two sets of 4 directions (b = 2): set 0's best pair (direction 2) fell on its - side;
+    # set 1 has no fall, and its r+ - r- are set 0's upright ones
+    r = {
+        "plus": np.array([[300.0, 290.0, 305.0, 280.0], [301.0, 292.0, 299.0, 281.0]]),
+        "minus": np.array([[296.0, 293.0, 150.0, 284.0], [297.0, 295.0, 299.0, 285.0]]),
+        "fell_plus": np.zeros((2, 4), bool),
+        "fell_minus": np.array([[False, False, True, False], [False] * 4]),
+    }
+    fell = signal.per_set(r, 0, 2)
+    assert fell["falls"] == 1 and fell["selected_with_a_fall"] == 1
+    assert fell["their_share_of_the_step"] == pytest.approx(155**2 / (155**2 + 4**2))
+    assert fell["sigma_all"] == pytest.approx(np.r_[r["plus"][0], r["minus"][0]].std())
+    assert fell["sigma_top"] == pytest.approx(np.std([305.0, 300.0, 150.0, 296.0]))
+    assert fell["sigma_upright"] == pytest.approx(np.r_[r["plus"][0], r["minus"][0][[0, 1, 3]]].std())
+    upright = signal.per_set(r, 1, 2)
+    assert upright["selected_with_a_fall"] == 0 and upright["their_share_of_the_step"] == 0
+    across = signal.across_sets(r, 2)
+    assert across["reliability_upright_pairs"] == pytest.approx(1.0)  # directions 0, 1, 3: 4, -3, -4
+    assert across["reliability_all_pairs"] < 0.5
+    assert across["top_overlap"] == 1.0 and across["top_overlap_by_chance"] == 0.5
+    assert signal.main(["pretrained", "--sets", "1"]) == 2
+    assert signal.main(["pretrained", "--top", "40"]) == 2
