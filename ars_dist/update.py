@@ -60,6 +60,18 @@ def winsorized(values: np.ndarray, k: float = WINSOR_K) -> np.ndarray:
     return values if mad == 0 else np.maximum(values, median - k * 1.4826 * mad)
 
 
+def fitness_values(r_plus: np.ndarray, r_minus: np.ndarray, fitness: str) -> tuple[np.ndarray, np.ndarray]:
+    """(r+, r-) as the update weighs them: the returns, or all 2h of them as centered ranks
+    ('ranks') or :func:`winsorized` ('winsorized')."""
+    if fitness == "returns":
+        return r_plus, r_minus
+    if fitness not in FITNESS_CHOICES:
+        raise ValueError(f"fitness: unknown {fitness!r}")
+    both = np.concatenate([r_plus, r_minus])
+    both = centered_ranks(both) if fitness == "ranks" else winsorized(both)
+    return both[: len(r_plus)], both[len(r_plus) :]
+
+
 def ars_step(
     theta: np.ndarray,
     deltas: np.ndarray,
@@ -84,12 +96,7 @@ def ars_step(
             step by the centered ranks of all 2h returns ('ranks') or by the 2h returns
             :func:`winsorized` ('winsorized').
     """
-    if fitness in ("ranks", "winsorized"):
-        both = np.concatenate([r_plus, r_minus])
-        both = centered_ranks(both) if fitness == "ranks" else winsorized(both)
-        r_plus, r_minus = both[: len(r_plus)], both[len(r_plus) :]
-    elif fitness != "returns":
-        raise ValueError(f"fitness: unknown {fitness!r}")
+    r_plus, r_minus = fitness_values(r_plus, r_minus, fitness)
     best = top_indices(r_plus, r_minus, top)
     if sigma_rewards == "all":
         sigma = float(np.concatenate([r_plus, r_minus]).std())

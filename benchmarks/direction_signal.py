@@ -29,7 +29,7 @@ import numpy as np
 from ars_dist import checkpoint
 from ars_dist.directions import directions
 from ars_dist.policy import linear_policy
-from ars_dist.update import centered_ranks, top_indices, winsorized
+from ars_dist.update import fitness_values, top_indices
 from rlcore.cli import OneLineParser, fail, positive_int
 from rlcore.config import ConfigError
 from rlcore.envs import describe_env, make_env, rollout
@@ -104,10 +104,8 @@ def step_weights(
     """(h,) the weight of each direction in one update's sum (0 if not selected), by estimator:
     'returns' the paper's r+ - r-, 'ranks' and 'winsorized' on the 2h returns transformed as
     the update's ``fitness`` does, 'upright' the paper's with every pair that had a fall left out."""
-    if estimator in ("ranks", "winsorized"):
-        both = np.concatenate([plus, minus])
-        both = centered_ranks(both) if estimator == "ranks" else winsorized(both)
-        plus, minus = both[: len(plus)], both[len(plus) :]
+    if estimator != "upright":
+        plus, minus = fitness_values(plus, minus, estimator)
     weights = np.zeros(len(plus))
     best = top_indices(plus, minus, top)
     weights[best] = (plus - minus)[best]

@@ -256,5 +256,9 @@ def test_benchmarks_direction_signal_splits_a_step_into_its_falls_and_the_rest()
     assert across["reliability_upright_pairs"] == pytest.approx(1.0)  # directions 0, 1, 3: 4, -3, -4
     assert across["reliability_all_pairs"] < 0.5
     assert across["top_overlap"] == 1.0 and across["top_overlap_by_chance"] == 0.5
+    # orthonormal directions: a step's cosine is its weights'; set 0's fall takes over its step
+    steps = signal.reproducibility(r | {"deltas": np.eye(4).reshape(4, 2, 2)}, 2)
+    assert steps["upright"] == pytest.approx(1.0)
+    assert steps["returns"] == pytest.approx(4 / np.hypot(4, 155))
     assert signal.main(["pretrained", "--sets", "1"]) == 2
     assert signal.main(["pretrained", "--top", "40"]) == 2
