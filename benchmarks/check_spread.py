@@ -21,7 +21,7 @@ import sys
 from pathlib import Path
 
 from ars_dist import checkpoint
-from rlcore.cli import OneLineParser, fail, positive_int
+from rlcore.cli import fail, policy_parser, positive_int
 from rlcore.config import ConfigError
 from rlcore.envs import Policy
 from rlcore.evaluation import EpisodePool, EvalSummary, evaluate_policy
@@ -69,8 +69,7 @@ def spread(sets: list[EvalSummary], bar: float, max_falls: float) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = OneLineParser(prog="python benchmarks/check_spread.py", description=__doc__.splitlines()[0])
-    p.add_argument("source", nargs="?", default="pretrained", help="checkpoint, run dir or 'pretrained'")
+    p = policy_parser("python benchmarks/check_spread.py", __doc__.splitlines()[0])
     p.add_argument("--sets", type=positive_int, default=10, metavar="K", help="sets of episodes (default 10)")
     p.add_argument("--episodes", type=positive_int, default=100, metavar="N", help="episodes per set (100)")
     p.add_argument("--workers", type=positive_int, default=2, metavar="N", help="rollout workers (default 2)")

@@ -30,7 +30,7 @@ from ars_dist import checkpoint
 from ars_dist.directions import directions
 from ars_dist.policy import linear_policy
 from ars_dist.update import fitness_values, top_indices
-from rlcore.cli import OneLineParser, fail, positive_int
+from rlcore.cli import fail, policy_parser, positive_int
 from rlcore.config import ConfigError
 from rlcore.envs import describe_env, make_env, rollout
 from rlcore.seeds import distinct_seeds
@@ -132,8 +132,7 @@ def reproducibility(r: dict[str, np.ndarray], top: int) -> dict[str, float]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = OneLineParser(prog="python benchmarks/direction_signal.py", description=__doc__.splitlines()[0])
-    p.add_argument("source", nargs="?", default="pretrained", help="checkpoint, run dir or 'pretrained'")
+    p = policy_parser("python benchmarks/direction_signal.py", __doc__.splitlines()[0])
     p.add_argument("--sets", type=positive_int, default=4, metavar="K", help="sets of env seeds (default 4)")
     p.add_argument("--directions", type=positive_int, default=32, metavar="H", help="h (default 32)")
     p.add_argument("--top", type=positive_int, default=16, metavar="B", help="b (default 16)")

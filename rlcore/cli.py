@@ -30,6 +30,13 @@ class OneLineParser(argparse.ArgumentParser):
         self.exit(2, f"error: {message}\n")
 
 
+def policy_parser(prog: str, description: str) -> OneLineParser:
+    """The parser of a script that scores one trained policy: its optional SOURCE argument."""
+    p = OneLineParser(prog=prog, description=description)
+    p.add_argument("source", nargs="?", default="pretrained", help="checkpoint, run dir or 'pretrained'")
+    return p
+
+
 def fail(message: str) -> int:
     """Prints ``error: message`` on stderr; returns the exit status of bad input (2)."""
     print(f"error: {message}", file=sys.stderr)
