@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from ars_dist.update import FITNESS_CHOICES
+from ars_dist.update import FITNESS_CHOICES, WINSOR_K
 from rlcore.config import ConfigError, ConfigKind, check_type, option, require
 from rlcore.envs import HULL_ANGLES, MIRRORS, hull_angle, mirror, reward_threshold
 
@@ -36,6 +36,7 @@ PHASE_KEYS = (
     "top_directions",
     "sigma_rewards",
     "fitness",
+    "winsor_k",
     "step_size_decay",
     "noise_std_decay",
     "max_episode_steps",
@@ -95,7 +96,13 @@ class ARSConfig:
         "what the update weighs directions by: 'returns' (the paper); 'ranks', the centered ranks of "
         "the iteration's 2h returns (Salimans et al.'s fitness shaping: a fall's -100 counts as one "
         "worst return, not as a hundred points); or 'winsorized', the returns with those below the "
-        "median less 3 robust stds (1.4826 MAD) raised to that floor (a fall counts as a bad episode)",
+        "median less winsor_k robust stds (1.4826 MAD) raised to that floor (a fall counts as a bad "
+        "episode)",
+    )
+    winsor_k: float = option(
+        WINSOR_K,
+        "fitness 'winsorized': the floor's distance below the median in robust stds; a larger one "
+        "leaves a fall more of its weight",
     )
     step_size_decay: float = option(1.0, "alpha at iteration i is step_size * step_size_decay**i")
     noise_std_decay: float = option(1.0, "v at iteration i is noise_std * noise_std_decay**i")
@@ -358,6 +365,7 @@ def _check_values(cfg: ARSConfig) -> None:
         cfg.fitness in FITNESS_CHOICES,
         f"fitness: must be one of {', '.join(FITNESS_CHOICES)}, got {cfg.fitness!r}",
     )
+    require(cfg.winsor_k > 0, f"winsor_k: must be > 0, got {cfg.winsor_k}")
     for name in ("step_size_decay", "noise_std_decay"):
         value = getattr(cfg, name)
         require(0 < value <= 1, f"{name}: must be in (0, 1], got {value}")

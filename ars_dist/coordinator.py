@@ -207,7 +207,15 @@ class Trainer:
         r_minus = np.array([r.r_minus for r in results])
         deltas = directions(direction_seeds, self.state.theta.shape, self.mirror)
         step = ars_step(
-            self.state.theta, deltas, r_plus, r_minus, step_size, cfg.top, cfg.sigma_rewards, cfg.fitness
+            self.state.theta,
+            deltas,
+            r_plus,
+            r_minus,
+            step_size,
+            cfg.top,
+            cfg.sigma_rewards,
+            cfg.fitness,
+            cfg.winsor_k,
         )
         if step.skipped:
             log.warning("iteration %d: all %d rewards equal (sigma = 0), update skipped", i, 2 * len(results))

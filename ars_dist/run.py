@@ -20,7 +20,10 @@ from rlcore.cli import OneLineParser, fail, key_help, positive_int
 from rlcore.config import ConfigError
 from rlcore.envs import describe_env
 
-FITNESS_WORDS = {"ranks": "as centered ranks", "winsorized": "winsorized"}
+FITNESS_WORDS = {
+    "ranks": "as centered ranks",
+    "winsorized": "winsorized at {k:g} robust stds below the median",
+}
 
 log = logging.getLogger("ars_dist")
 
@@ -160,7 +163,9 @@ def main(argv: list[str] | None = None) -> int:
                 where,
                 _shaping(cfg),
                 "; policy held symmetric under the env's leg swap (mirror)" if cfg.mirror else "",
-                f"; the update weighs the returns {FITNESS_WORDS[cfg.fitness]} (fitness)"
+                "; the update weighs the returns "
+                + FITNESS_WORDS[cfg.fitness].format(k=cfg.winsor_k)
+                + " (fitness)"
                 if cfg.fitness != "returns"
                 else "",
             )

@@ -60,15 +60,17 @@ def winsorized(values: np.ndarray, k: float = WINSOR_K) -> np.ndarray:
     return values if mad == 0 else np.maximum(values, median - k * 1.4826 * mad)
 
 
-def fitness_values(r_plus: np.ndarray, r_minus: np.ndarray, fitness: str) -> tuple[np.ndarray, np.ndarray]:
+def fitness_values(
+    r_plus: np.ndarray, r_minus: np.ndarray, fitness: str, winsor_k: float = WINSOR_K
+) -> tuple[np.ndarray, np.ndarray]:
     """(r+, r-) as the update weighs them: the returns, or all 2h of them as centered ranks
-    ('ranks') or :func:`winsorized` ('winsorized')."""
+    ('ranks') or :func:`winsorized` at ``winsor_k`` ('winsorized')."""
     if fitness == "returns":
         return r_plus, r_minus
     if fitness not in FITNESS_CHOICES:
         raise ValueError(f"fitness: unknown {fitness!r}")
     both = np.concatenate([r_plus, r_minus])
-    both = centered_ranks(both) if fitness == "ranks" else winsorized(both)
+    both = centered_ranks(both) if fitness == "ranks" else winsorized(both, winsor_k)
     return both[: len(r_plus)], both[len(r_plus) :]
 
 
@@ -81,6 +83,7 @@ def ars_step(
     top: int,
     sigma_rewards: str = "all",
     fitness: str = "returns",
+    winsor_k: float = WINSOR_K,
 ) -> Step:
     """One ARS update.
 
@@ -94,9 +97,9 @@ def ars_step(
             Mania et al.'s ARS) or 'none' (basic random search, sigma = 1).
         fitness: 'returns' (the paper), or r+ and r- replaced before the selection, sigma and the
             step by the centered ranks of all 2h returns ('ranks') or by the 2h returns
-            :func:`winsorized` ('winsorized').
+            :func:`winsorized` ('winsorized', ``winsor_k`` robust stds below the median).
     """
-    r_plus, r_minus = fitness_values(r_plus, r_minus, fitness)
+    r_plus, r_minus = fitness_values(r_plus, r_minus, fitness, winsor_k)
     best = top_indices(r_plus, r_minus, top)
     if sigma_rewards == "all":
         sigma = float(np.concatenate([r_plus, r_minus]).std())

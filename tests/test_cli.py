@@ -107,6 +107,10 @@ BAD_RUNS = [
         ["--config", "{cfg:phases: [{when_eval_above: 100, fitness: rank}]}"],
         "phases[0]: fitness: must be one of returns, ranks, winsorized, got 'rank'",
     ),
+    (
+        ["--config", "{cfg:phases: [{when_eval_above: 100, winsor_k: 0}]}"],
+        "phases[0]: winsor_k: must be > 0, got 0",
+    ),
     (["--resume", "{run}", "--seed", "3"], "--resume continues a run with its own config"),
     (["--resume", "{run}", "--init", "{run}"], "--resume continues a run with its own config"),
     (["--init", "{tmp}/nothing.npz"], "no such checkpoint file"),

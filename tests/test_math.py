@@ -101,6 +101,12 @@ def test_winsorized_fitness_is_the_paper_step_on_winsorized_returns():
     by_hand = ars_step(theta, deltas, floored[:6], floored[6:], 0.1, 4, "all")
     np.testing.assert_array_equal(step.theta, by_hand.theta)
     assert step.sigma == by_hand.sigma < ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all").sigma / 10
+    further = ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all", "winsorized", winsor_k=50.0)
+    lower = winsorized(np.concatenate([r_plus, r_minus]), k=50.0)
+    assert lower[8] < floored[8]  # a floor further down leaves the fall more of its weight
+    np.testing.assert_array_equal(
+        further.theta, ars_step(theta, deltas, lower[:6], lower[6:], 0.1, 4, "all").theta
+    )
 
 
 def test_update_skips_when_all_rewards_equal():
