@@ -3,9 +3,9 @@
 # the walker keeps a margin on unseen seeds) and then passes again on 100 other episodes, or at
 # 25 M env steps. A run calls the check at every cheap evaluation above 310, so one check alone
 # passes on a lucky draw: 4 of the 7 walkers that passed it in V1's validation missed its bar on
-# 100 other episodes; with the confirmation, 2 of the 6 that passed in V2's did. How we
-# chose every number, and what it gives over seeds 0-9: docs/calibration.md (this is its
-# candidate V1 with the confirmation: V2).
+# 100 other episodes; with the confirmation, 2 of the 6 that passed in V2's did. How we chose
+# every number, and what it gives over seeds 0-9: docs/calibration.md (this is its candidate
+# WZ: V2 with winsorized returns from phase 2).
 #
 # Phase 0 learns to walk on a per-step clipped reward ([-1, 1]: a fall costs -1, not -100, so
 # falling is not worse than standing still, the trap the raw reward sets), h 32, b 16,
@@ -16,9 +16,13 @@
 # noise (v 0.05), with which runs reached 280 sooner. From an evaluation of 280, phase 2 trains on
 # full-length episodes with a smaller step (0.02) and noise (0.03), still on the unmodified
 # reward, so the walker learns to stop falling before anything else: a walker that still trips
-# in 5-10% of episodes is hard to repair later. From 310, phase 3 puts a fall at -10: a walker
-# that reaches the flag scores ~364 less the env's torque charge, and with the fall cheap ARS
-# can compare the few points of torque (benchmarks/gait.py shows the account).
+# in 5-10% of episodes is hard to repair later. There the update weighs the returns winsorized
+# at 3 robust stds below the iteration's median: a perturbation that falls on one terrain counts
+# as a bad episode, not as the -100 that would take over the step or, through sigma, shrink it
+# (benchmarks/direction_signal.py measures both). From 310, phase 3 puts a fall at -10 (from
+# V2; winsorized, a fall weighs as the floor whatever it costs, so it changes little): a walker
+# that reaches the flag scores ~364 less the env's torque charge (benchmarks/gait.py shows the
+# account), and the last points are torque.
 # A run that has not begun to walk within 6 M env steps restarts (deterministically) from zero.
 num_directions: 32
 top_directions: 16
@@ -42,5 +46,6 @@ phases:
     step_size: 0.02
     max_episode_steps: null
     noise_std: 0.03
+    fitness: winsorized
   - when_eval_above: 310
     fall_penalty: -10.0
