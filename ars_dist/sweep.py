@@ -336,13 +336,15 @@ def sweep(out: Path, trials: list[Trial], workers: int, resume: bool) -> list[di
             run_config=tune.RunConfig(name="tune", storage_path=storage, verbose=0, callbacks=[_lines()]),
             tune_config=tune.TuneConfig(reuse_actors=False),
         )
-    grid = tuner.fit()
-    status = {}
-    for k in range(len(grid)):
-        result = grid[k]
-        name = Trial(**(result.config or {})["spec"]["trial"]).name
-        status[name] = "ERROR" if result.error else "done"
-    return [row_of(t, status.get(t.name, "not run")) for t in trials]
+    grid = tuner.fit()  # Ctrl-C: Tune saves its state and returns, with the stopped trials in it
+    # A restored trial that has not reported yet comes back with no config: its row is its run dir's.
+    reported = [((r.config or {}).get("spec"), r.error) for r in (grid[k] for k in range(len(grid)))]
+    failed = {Trial(**spec["trial"]).name for spec, error in reported if spec and error}
+    rows = [row_of(t, "ERROR" if t.name in failed else "done") for t in trials]
+    for r in rows:  # a trial ends with its result.json; one without it was stopped or not begun
+        if r["status"] == "done" and r["solved"] is None:
+            r["status"] = "unfinished"
+    return rows
 
 
 def _lines() -> Any:
@@ -389,17 +391,20 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{len(trials)} trials, {workers} rollout workers each, on {where}; sweep dir {out}", flush=True)
     import ray
 
+    ended: list[dict[str, Any]] | None = None  # None: interrupted before Tune could take the signal
     try:
-        rows = sweep(out, trials, workers, resume=args.resume is not None)
+        ended = sweep(out, trials, workers, resume=args.resume is not None)
     except KeyboardInterrupt:
-        print(f"\ninterrupted; continue with: python -m ars_dist.sweep --resume {out}", file=sys.stderr)
-        return 130
+        pass
     finally:
         ray.shutdown()  # before Tune's exit hook, which would wait on a Ray with trials still running
-    write_results(out, rows)
-    print(markdown(rows), end="")
+    if ended is None or any(r["status"] == "unfinished" for r in ended):
+        print(f"\ninterrupted; continue with: python -m ars_dist.sweep --resume {out}", file=sys.stderr)
+        return 130
+    write_results(out, ended)
+    print(markdown(ended), end="")
     print(f"results: {out / 'results.md'}, {out / 'results.csv'}, {out / 'results.json'}")
-    return 0 if all(r["status"] == "done" for r in rows) else 1
+    return 0 if all(r["status"] == "done" for r in ended) else 1
 
 
 if __name__ == "__main__":

@@ -85,23 +85,32 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     # 2 workers a trial: one trial at a time, so the second has not begun when the sweep stops
     args = ["--config", str(config), "--seeds", "0-1", "--iterations", "12", "--workers-per-trial", "2"]
     args += ["--out", str(out)]
-    driver = subprocess.Popen(
-        [sys.executable, "-m", "ars_dist.sweep", *args],
-        cwd=ROOT,
-        env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
     first = out / "runs" / "tiny__seed0" / "metrics.csv"
-    started = time.monotonic()
-    while time.monotonic() - started < 120 and not (first.exists() and len(read_metrics(first)) >= 4):
-        time.sleep(0.2)
-    driver.send_signal(signal.SIGTERM)
-    _, stderr = driver.communicate(timeout=120)
-    assert driver.returncode == 130, stderr
-    assert f"continue with: python -m ars_dist.sweep --resume {out}" in stderr
-    assert len(read_metrics(first)) < 12 and not (out / "runs" / "tiny__seed1" / "metrics.csv").exists()
+
+    def stop_at(flags: list[str], iterations: int, sig: signal.Signals) -> None:
+        """Runs the sweep with flags until seed 0's trial logs that many iterations, then sends sig."""
+        driver = subprocess.Popen(
+            [sys.executable, "-m", "ars_dist.sweep", *flags],
+            cwd=ROOT,
+            env=env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not (first.exists() and len(read_metrics(first)) >= iterations):
+            time.sleep(0.2)
+        driver.send_signal(sig)
+        _, stderr = driver.communicate(timeout=120)
+        assert driver.returncode == 130, stderr
+        assert f"continue with: python -m ars_dist.sweep --resume {out}" in stderr
+        assert len(read_metrics(first)) < 12 and not (out / "results.json").exists()
+
+    stop_at(args, 4, signal.SIGTERM)
+    assert not (out / "runs" / "tiny__seed1" / "metrics.csv").exists()
+    # Stopped again once restored, by Ctrl-C, which Tune takes itself: it returns its results,
+    # in which seed 1's trial (not begun, or begun as Tune stops) has reported nothing
+    stop_at(["--resume", str(out)], 7, signal.SIGINT)
     resumed = run_cli("ars_dist.sweep", "--resume", str(out))
     assert resumed.returncode == 0, resumed.stderr
     assert "Failed to fetch metrics" not in resumed.stderr  # Tune's warning for the trial not begun
