@@ -1,0 +1,18 @@
+# Probe: LW3 (WZ's last mile, for runs that --init from a walker) with the terrains of the
+# previous iteration's falls replayed (replay_falls: 8) from an evaluation of 310, WZ's phase 3:
+# winsorized, a replayed fall weighs as the floor, but the pair's other side does not.
+tensorboard: false
+num_directions: 32
+top_directions: 16
+step_size: 0.02
+noise_std: 0.03
+fitness: winsorized
+check_mean: 310
+check_max_falls: 0.02
+confirm_episodes: 100
+iterations: 5000
+max_env_steps: 25000000
+phases:
+  - when_eval_above: 310
+    fall_penalty: -10.0
+    replay_falls: 8
