@@ -47,9 +47,10 @@ def test_a_shipped_walker_is_plain_arrays_trained_by_a_bundled_config(name):
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(4 * 3600)  # the suite's 600 s would stop it
 def test_make_run_trains_the_shipped_walker(tmp_path):
     """`make run ARGS="--seed 4"` (the default on seed 4, 2 workers) ends with the shipped walker,
-    bit for bit (about 20 minutes on 2 cores: `make test-all`)."""
+    bit for bit (12 minutes on 2 cores: `make test-all`)."""
     args = ["--workers", "2", "--seed", "4", "--out", str(tmp_path / "run")]
     done = run_cli("ars_dist.run", *args, timeout=4 * 3600)
     assert done.returncode == 0, done.stderr
