@@ -82,13 +82,16 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     out = tmp_path / "sweep"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     env.pop("RAY_ADDRESS", None)
-    # 2 workers a trial: one trial at a time, so the second has not begun when the sweep stops
-    args = ["--config", str(config), "--seeds", "0-1", "--iterations", "12", "--workers-per-trial", "2"]
+    # 2 workers a trial: one trial at a time, so the second has not begun when the sweep stops;
+    # enough iterations that a trial is still running when Tune gets to a signal
+    n = 40
+    args = ["--config", str(config), "--seeds", "0-1", "--iterations", str(n), "--workers-per-trial", "2"]
     args += ["--out", str(out)]
     first = out / "runs" / "tiny__seed0" / "metrics.csv"
 
-    def stop_at(flags: list[str], iterations: int, sig: signal.Signals) -> None:
-        """Runs the sweep with flags until seed 0's trial logs that many iterations, then sends sig."""
+    def stop_at(flags: list[str], more: int, sig: signal.Signals) -> None:
+        """Runs the sweep with flags until seed 0's trial logs `more` iterations more, then sends sig."""
+        iterations = (len(read_metrics(first)) if first.exists() else 0) + more
         driver = subprocess.Popen(
             [sys.executable, "-m", "ars_dist.sweep", *flags],
             cwd=ROOT,
@@ -104,26 +107,26 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
         _, stderr = driver.communicate(timeout=120)
         assert driver.returncode == 130, stderr
         assert f"continue with: python -m ars_dist.sweep --resume {out}" in stderr
-        assert len(read_metrics(first)) < 12 and not (out / "results.json").exists()
+        assert len(read_metrics(first)) < n and not (out / "results.json").exists()
 
     stop_at(args, 4, signal.SIGTERM)
     assert not (out / "runs" / "tiny__seed1" / "metrics.csv").exists()
     # Stopped again once restored, by Ctrl-C, which Tune takes itself: it returns its results,
     # in which seed 1's trial (not begun, or begun as Tune stops) has reported nothing
-    stop_at(["--resume", str(out)], 7, signal.SIGINT)
+    stop_at(["--resume", str(out)], 2, signal.SIGINT)
     resumed = run_cli("ars_dist.sweep", "--resume", str(out))
     assert resumed.returncode == 0, resumed.stderr
     assert "Failed to fetch metrics" not in resumed.stderr  # Tune's warning for the trial not begun
     rows = json.loads((out / "results.json").read_text())
     assert [(r["seed"], r["status"], r["iteration"]) for r in rows] == [
-        (0, "done", 12),
-        (1, "done", 12),
+        (0, "done", n),
+        (1, "done", n),
     ]
     reference = tmp_path / "uninterrupted"  # in-process: the CLI's equal (the test above, test_pool)
-    cfg = load_config(str(config), {"seed": 0, "iterations": 12})
+    cfg = load_config(str(config), {"seed": 0, "iterations": n})
     train_in(reference, cfg, LocalPool(cfg.env_id))
     _same_run(out / "runs" / "tiny__seed0", reference)
-    assert [int(r["iteration"]) for r in read_metrics(first)] == list(range(1, 13))
+    assert [int(r["iteration"]) for r in read_metrics(first)] == list(range(1, n + 1))
 
 
 @pytest.mark.parametrize(
