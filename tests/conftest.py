@@ -58,17 +58,35 @@ def tiny_config(tmp_path: Path):
     return make
 
 
-def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
-    """Runs ``python -m ...`` the way a user types it; returns the completed process."""
+def _cli_env() -> dict[str, str]:
+    """A user's shell: unbuffered output, and no RAY_ADDRESS, so the CLI starts its own Ray."""
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     env.pop("RAY_ADDRESS", None)
+    return env
+
+
+def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
+    """Runs ``python -m ...`` the way a user types it; returns the completed process."""
     return subprocess.run(
         [sys.executable, "-m", *args],
         cwd=cwd or ROOT,
         capture_output=True,
         text=True,
         timeout=timeout,
-        env=env,
+        env=_cli_env(),
+    )
+
+
+def start_cli(*args: str, stderr: int = subprocess.PIPE) -> subprocess.Popen:
+    """Starts ``python -m ...`` as run_cli does, in the background (stdout discarded), to be
+    signalled or killed by the test."""
+    return subprocess.Popen(
+        [sys.executable, "-m", *args],
+        cwd=ROOT,
+        env=_cli_env(),
+        stdout=subprocess.DEVNULL,
+        stderr=stderr,
+        text=True,
     )
 
 

@@ -23,7 +23,7 @@ from ars_dist.pool import WorkerPool
 from ars_dist.rollout import LocalPool
 from rlcore.cluster import descendants
 from rlcore.pool import PoolError
-from tests.conftest import ROOT, TINY, run_cli
+from tests.conftest import TINY, run_cli, start_cli
 
 
 class HangOncePolicy(LinearPolicy):
@@ -123,16 +123,7 @@ def test_sigterm_stops_a_run_like_ctrl_c_and_leaves_no_ray_behind(tmp_path, tool
         config.write_text(yaml.safe_dump({"max_episode_steps": 40, "batch_episodes": 2}))
         args = ["--config", str(config), "--episodes", "100000", "--seed", "0"]
     metrics = run_dir / "metrics.csv"
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    env.pop("RAY_ADDRESS", None)
-    driver = subprocess.Popen(
-        [sys.executable, "-m", tool, *args, "--out", str(run_dir), "--no-progress"],
-        cwd=ROOT,
-        env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+    driver = start_cli(tool, *args, "--out", str(run_dir), "--no-progress")
     ray_processes: set[int] = set()
     try:
         started = time.monotonic()
@@ -162,15 +153,7 @@ def test_a_killed_driver_resumes_bit_identically(tmp_path, ray_address):
     config.write_text(yaml.safe_dump(TINY))
     run_dir = tmp_path / "run"
     args = ["--config", str(config), "--iterations", str(iterations), "--out", str(run_dir), "--no-progress"]
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    env.pop("RAY_ADDRESS", None)
-    driver = subprocess.Popen(
-        [sys.executable, "-m", "ars_dist.run", *args],
-        cwd=ROOT,
-        env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
+    driver = start_cli("ars_dist.run", *args, stderr=subprocess.DEVNULL)
     started, ray_processes = time.monotonic(), set()
     try:
         while time.monotonic() - started < 120:

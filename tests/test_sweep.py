@@ -3,11 +3,8 @@
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -21,7 +18,7 @@ from ars_dist.sweep import parse_grid, parse_seeds
 from ars_dist.training import train_in
 from rlcore.config import ConfigError
 from rlcore.metrics import read_metrics
-from tests.conftest import ROOT, TINY, run_cli
+from tests.conftest import TINY, run_cli, start_cli
 
 KEYS = ("theta", "obs_mean", "obs_std", "obs_m2", "env_steps", "iteration")
 
@@ -80,8 +77,6 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     config = tmp_path / "tiny.yaml"
     config.write_text(yaml.safe_dump(TINY))
     out = tmp_path / "sweep"
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    env.pop("RAY_ADDRESS", None)
     # 2 workers a trial: one trial at a time, so the second has not begun when the sweep stops;
     # enough iterations that a trial is still running when Tune gets to a signal
     n = 40
@@ -92,14 +87,7 @@ def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_pat
     def stop_at(flags: list[str], more: int, sig: signal.Signals) -> None:
         """Runs the sweep with flags until seed 0's trial logs `more` iterations more, then sends sig."""
         iterations = (len(read_metrics(first)) if first.exists() else 0) + more
-        driver = subprocess.Popen(
-            [sys.executable, "-m", "ars_dist.sweep", *flags],
-            cwd=ROOT,
-            env=env,
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.PIPE,
-            text=True,
-        )
+        driver = start_cli("ars_dist.sweep", *flags)
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and not (first.exists() and len(read_metrics(first)) >= iterations):
             time.sleep(0.2)
