@@ -259,6 +259,38 @@ class ARSConfig:
         bar = self.phases[len(begun)].get("when_check_above")
         return bar is not None and eval_mean >= bar
 
+    def fork_conflict(self, other: ARSConfig, begun: tuple[int, ...], iteration: int) -> str | None:
+        """What of other differs from this run's config in a way that could have changed the run
+        by iteration (with phases begun at begun), or None: then other, run from zero, would have
+        reached the very same state there, and continuing that state under other is other's run.
+
+        Equal must be every key but the budget (iterations, max_env_steps) and tensorboard, every
+        phase that has had an iteration run under it, and the trigger of each phase begun at
+        iteration (by the evaluation just before it) and of the next one (it has not fired, so it
+        must not have under other either; a from_iteration trigger at iteration or later cannot
+        have).
+        """
+        mine, theirs = self.to_dict(), other.to_dict()
+        free = ("iterations", "max_env_steps", "tensorboard", "phases")
+        for key in mine:
+            if key not in free and mine[key] != theirs[key]:
+                return f"{key} is {theirs[key]!r}, the run's is {mine[key]!r}"
+        ran = sum(start < iteration for start in begun)
+        if list(self.phases[:ran]) != list(other.phases[:ran]):
+            k = next(k for k in range(ran) if k >= len(other.phases) or self.phases[k] != other.phases[k])
+            return f"phase {k + 1}, which the run has trained in, differs"
+        for k in range(ran, len(begun) + 1):
+            here = _trigger(self.phases[k]) if k < len(self.phases) else None
+            there = _trigger(other.phases[k]) if k < len(other.phases) else None
+            if k < len(begun) and there is None:
+                return f"phase {k + 1} has begun in the run, and the config has no phase {k + 1}"
+            late = there is not None and there.get("from_iteration", -1) >= iteration
+            if k == len(begun) and (there is None or late):
+                continue
+            if here != there:
+                return f"phase {k + 1}'s trigger is {there}, the run's is {here}"
+        return None
+
     def scheduled_starts(self, iteration: int) -> tuple[int, ...]:
         """begun for a run that has done iteration iterations under from_iteration phases only."""
         starts = []
@@ -407,6 +439,10 @@ def _check_values(cfg: ARSConfig) -> None:
         f"replay_falls: must be in [0, num_directions={cfg.num_directions}], got {cfg.replay_falls}",
     )
     require(cfg.directions_per_task >= 1, f"directions_per_task: must be >= 1, got {cfg.directions_per_task}")
+
+
+def _trigger(phase: dict[str, Any]) -> dict[str, Any]:
+    return {k: v for k, v in phase.items() if k in PHASE_TRIGGERS}
 
 
 def _check_phases(raw: Any) -> tuple[dict[str, Any], ...]:

@@ -15,7 +15,7 @@ from ars_dist import checkpoint
 from ars_dist.checkpoint import TrainState
 from ars_dist.config import ARSConfig, bundled_names, from_mapping, load_config
 from ars_dist.coordinator import TrainingError
-from ars_dist.training import RunResult, new_run_dir, train_in
+from ars_dist.training import RunResult, fork_state, new_run_dir, train_in
 from rlcore.cli import OneLineParser, fail, key_help, positive_int
 from rlcore.config import ConfigError
 from rlcore.envs import describe_env
@@ -69,6 +69,13 @@ def parser() -> argparse.ArgumentParser:
         "--resume", type=Path, metavar="RUN_DIR", help="continue the run in RUN_DIR from its checkpoint"
     )
     p.add_argument(
+        "--fork",
+        type=Path,
+        metavar="CHECKPOINT",
+        help="continue a run's checkpoint (a phaseK.npz: the state at which phase K began) under "
+        "--config, which must agree with the run until then; a new run in --out",
+    )
+    p.add_argument(
         "--address",
         metavar="ADDR",
         help="join a Ray cluster (auto, host:port, ray://...); default: embedded local Ray",
@@ -101,9 +108,10 @@ def parser() -> argparse.ArgumentParser:
 def prepare(args: argparse.Namespace) -> tuple[ARSConfig, TrainState | None, Path]:
     """Resolves config, starting state and run dir from the flags; writes nothing but the run dir."""
     if args.resume is not None:
-        if args.config or args.seed is not None or args.out or args.init:
+        if args.config or args.seed is not None or args.out or args.init or args.fork:
             raise ConfigError(
-                "--resume continues a run with its own config: drop --config, --seed, --init and --out"
+                "--resume continues a run with its own config: "
+                "drop --config, --seed, --init, --out and --fork"
             )
         state, cfg = checkpoint.load(args.resume / "checkpoint.npz")
         if args.iterations is not None and args.iterations < state.iteration:
@@ -113,6 +121,14 @@ def prepare(args: argparse.Namespace) -> tuple[ARSConfig, TrainState | None, Pat
         budget = {"iterations": args.iterations, "max_env_steps": args.max_env_steps}
         cfg = from_mapping({k: v for k, v in budget.items() if v is not None}, base=cfg, source="flags")
         return cfg, state, args.resume
+    if args.fork is not None:
+        if args.seed is not None or args.init:
+            raise ConfigError("--fork continues its run with the run's seed and init: drop --seed and --init")
+        state, run_cfg = checkpoint.load(args.fork)
+        budget = {"iterations": args.iterations, "max_env_steps": args.max_env_steps}
+        flags = {**budget, "seed": run_cfg.seed, "init": run_cfg.init}
+        cfg = load_config(args.config, flags)
+        return cfg, fork_state(args.fork, state, run_cfg, cfg), new_run_dir(cfg, args.out)
     zero = args.init == "zero"
     init = None if zero else args.init and str(checkpoint.resolve(args.init).resolve())  # an absolute file
     flags = {
@@ -170,7 +186,7 @@ def main(argv: list[str] | None = None) -> int:
                 else "",
             )
             with _progress(cfg, state, args.no_progress) as on_iteration:
-                result = train_in(run_dir, cfg, pool, state, on_iteration)
+                result = train_in(run_dir, cfg, pool, state, on_iteration, args.fork)
     except ConfigError as exc:
         return fail(str(exc))
     except (TrainingError, PoolError) as exc:

@@ -7,9 +7,11 @@ every iteration, and at the end check the run's answer and write ``result.json``
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import math
+import shutil
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -21,7 +23,7 @@ from ars_dist.checkpoint import TrainState
 from ars_dist.config import ARSConfig
 from ars_dist.coordinator import COLUMNS, Pool, Trainer
 from rlcore.cli import check_new_run_dir
-from rlcore.config import dump_yaml
+from rlcore.config import ConfigError, dump_yaml
 from rlcore.envs import describe_env
 from rlcore.evaluation import EvalSummary
 from rlcore.files import atomic_write_bytes
@@ -54,17 +56,27 @@ def train_in(
     pool: Pool,
     state: TrainState | None = None,
     on_iteration: Callable[[dict[str, Any]], None] | None = None,
+    fork: Path | None = None,
 ) -> RunResult:
     """Trains cfg in run_dir on pool: a new run (state None: from cfg.init or zero) or a resumed one.
 
     A new run creates run_dir and writes ``config.yaml``; a resumed run that had passed its
-    full check stays solved (with ``stop_when_solved`` it trains no further).
+    full check stays solved (with ``stop_when_solved`` it trains no further). A fork (state from
+    :func:`fork_state`, fork the checkpoint it came from) also writes the run's metrics rows up
+    to the fork, ``fork.json`` (where it came from) and its first checkpoint.
     """
     info = describe_env(cfg.env_id)
-    if state is None:
+    if state is None or fork is not None:
         run_dir.mkdir(parents=True, exist_ok=True)
         dump_yaml(cfg, run_dir / "config.yaml")
+    if state is None:
         state = checkpoint.initial_state(cfg, info.n_act, info.n_obs)
+    elif fork is not None:
+        if (fork.parent / "metrics.csv").is_file():  # MetricsLog keeps the rows up to the fork
+            shutil.copyfile(fork.parent / "metrics.csv", run_dir / "metrics.csv")
+        record = {"source": str(fork.resolve()), "iteration": state.iteration, "env_steps": state.env_steps}
+        atomic_write_bytes(run_dir / "fork.json", json.dumps(record, indent=1).encode())
+        checkpoint.save(run_dir / "checkpoint.npz", state, cfg)
     trainer = Trainer(cfg, pool, state, info.low, info.high)
     trainer.solved = (run_dir / "solved.npz").is_file()
     metrics = MetricsLog(run_dir, COLUMNS, upto=state.iteration, tensorboard=cfg.tensorboard)
@@ -99,10 +111,45 @@ def train(
         # The row first: a stop between the two leaves a row after the checkpoint, which resume
         # drops and writes again; the other order could leave a checkpoint without its row.
         metrics.write(row)
+        _save_phase_starts(trainer.state, run_dir, cfg)
         checkpoint.save(run_dir / "checkpoint.npz", trainer.state, cfg)
         if on_iteration is not None:
             on_iteration(row)
     return finish(trainer, run_dir)
+
+
+def _save_phase_starts(state: TrainState, run_dir: Path, cfg: ARSConfig) -> None:
+    """``phaseK.npz``: the state at which phase K (from 1) began, for each phase an evaluation has
+    just begun (no iteration has run under it yet), the latest attempt's after a restart: what
+    ``--fork`` continues under a config that changes phase K or later (see :func:`fork_state`).
+    Written before the checkpoint, so a resumed iteration writes it again."""
+    for k, start in enumerate(state.phase_starts):
+        if start == state.iteration:
+            checkpoint.save(run_dir / f"phase{k + 1}.npz", state, cfg)
+
+
+def fork_state(source: Path, state: TrainState, run_cfg: ARSConfig, cfg: ARSConfig) -> TrainState:
+    """The state a fork of checkpoint source (state, saved by a run of run_cfg) under cfg starts from.
+
+    A fork continues the run's state, seeds and counters under another config, which must agree
+    with run_cfg on everything that acted before (:meth:`ARSConfig.fork_conflict`): the fork then
+    trains, checks and stops exactly as cfg run from zero would (tests/test_schedule.py). Only its
+    best.npz starts afresh (the best cheap evaluation since the fork).
+
+    Raises:
+        ConfigError: cfg disagrees with the run, or the run was solved by the checkpoint.
+    """
+    conflict = run_cfg.fork_conflict(cfg, state.phase_starts, state.iteration)
+    if conflict is not None:
+        raise ConfigError(
+            f"--fork: {conflict}; a fork must agree with its run until iteration {state.iteration}"
+        )
+    solved = source.parent / "solved.npz"
+    if solved.is_file() and checkpoint.load(solved)[0].iteration <= state.iteration:
+        raise ConfigError(
+            f"--fork: {solved} shows the run solved by iteration {state.iteration}, where it forks"
+        )
+    return dataclasses.replace(state, best_eval=float("-inf"))
 
 
 def _evaluate_into(trainer: Trainer, row: dict[str, Any], run_dir: Path) -> None:

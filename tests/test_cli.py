@@ -28,20 +28,28 @@ def test_a_run_writes_config_metrics_and_checkpoints(full_run):
     assert "num_directions: 4" in (full_run / "config.yaml").read_text()
 
 
-def test_resume_continues_to_the_total_bit_identically(full_run, tmp_path, tiny_config, ray_address):
-    run_dir = tmp_path / "run"
+def test_resume_and_a_fork_continue_to_the_total_bit_identically(
+    full_run, tmp_path, tiny_config, ray_address
+):
+    run_dir, fork_dir = tmp_path / "run", tmp_path / "fork"
     config = str(tiny_config())
     first = run_cli(
         "ars_dist.run", "--config", config, "--iterations", "2", "--out", str(run_dir), "--no-progress"
     )
     assert first.returncode == 0, first.stderr
+    # A fork under the run's own config is a resume into a new run dir (tests/test_schedule.py
+    # forks under another one); it runs before the resume moves the checkpoint on.
+    fork = ["--fork", str(run_dir / "checkpoint.npz"), "--config", config, "--out", str(fork_dir)]
+    forked = run_cli("ars_dist.run", *fork, "--iterations", "4", "--workers", "1", "--address", ray_address)
+    assert forked.returncode == 0, forked.stderr
     resume = ["--resume", str(run_dir), "--iterations", "4", "--workers", "1"]
     second = run_cli("ars_dist.run", *resume, "--address", ray_address)  # on a running Ray, as on a cluster
     assert second.returncode == 0, second.stderr
-    with np.load(run_dir / "checkpoint.npz") as a, np.load(full_run / "checkpoint.npz") as b:
-        for key in ("theta", "obs_mean", "obs_std", "obs_m2", "env_steps"):
-            np.testing.assert_array_equal(a[key], b[key])
-    assert [int(r["iteration"]) for r in read_metrics(run_dir / "metrics.csv")] == [1, 2, 3, 4]
+    for done in (run_dir, fork_dir):
+        with np.load(done / "checkpoint.npz") as a, np.load(full_run / "checkpoint.npz") as b:
+            for key in ("theta", "obs_mean", "obs_std", "obs_m2", "env_steps"):
+                np.testing.assert_array_equal(a[key], b[key])
+        assert [int(r["iteration"]) for r in read_metrics(done / "metrics.csv")] == [1, 2, 3, 4]
 
 
 def test_more_workers_than_cores_runs_with_a_warning(tmp_path, tiny_config):
@@ -121,6 +129,14 @@ BAD_RUNS = [
         "init: {run}/best.npz holds theta (4, 24)",
     ),
     (["--resume", "{run}", "--iterations", "1"], "--iterations: 1 is below the 4"),
+    (["--resume", "{run}", "--fork", "{run}/checkpoint.npz"], "drop --config, --seed, --init, --out and"),
+    (["--fork", "{run}/checkpoint.npz", "--seed", "3"], "--fork continues its run with the run's seed"),
+    (["--fork", "{tmp}/nothing.npz"], "no such checkpoint file"),
+    (["--fork", "{corrupt}/checkpoint.npz"], "corrupt or truncated checkpoint"),
+    (
+        ["--fork", "{run}/checkpoint.npz", "--config", "{cfg:num_directions: 8}"],
+        "--fork: num_directions is 8, the run's is 4; a fork must agree with its run until iteration 4",
+    ),
     (["--resume", "{tmp}/nothing"], "no such checkpoint file"),
     (["--resume", "{corrupt}"], "corrupt or truncated checkpoint"),
     (["--out", "{run}"], "already holds a run (checkpoint.npz)"),

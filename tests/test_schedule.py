@@ -18,7 +18,7 @@ from ars_dist.normalizer import RunningStat
 from ars_dist.policy import normalization
 from ars_dist.rollout import DirectionResult, LocalPool
 from ars_dist.run import summary_line
-from ars_dist.training import RunResult, train
+from ars_dist.training import RunResult, fork_state, train, train_in
 from rlcore.config import ConfigError
 from rlcore.evaluation import EpisodeResult, EvalSummary
 from rlcore.metrics import MetricsLog, read_metrics
@@ -62,6 +62,79 @@ def test_an_evaluation_triggered_phase_begins_after_it_and_resumes_bit_identical
     np.testing.assert_array_equal(resumed.state.theta, whole.state.theta)
     np.testing.assert_array_equal(resumed.state.obs.m2, whole.state.obs.m2)
     assert resumed.state.phase_starts == whole.state.phase_starts
+
+
+# TRIGGERED with another phase 1: a config a fork at phase 1's start may continue under.
+FORKED = {**TRIGGERED, "phases": [{**TRIGGERED["phases"][0], "step_size": 0.02}, TRIGGERED["phases"][1]]}
+_TIMES = ("wall_seconds", "time/iteration_seconds", "time/steps_per_second", "time/coordinator_seconds")
+
+
+def test_a_fork_at_a_phase_start_trains_as_its_config_from_zero_bit_for_bit(tmp_path):
+    _train(from_mapping({**TRIGGERED, "iterations": 5}), tmp_path / "run")
+    source = tmp_path / "run" / "phase1.npz"
+    state, run_cfg = checkpoint.load(source)
+    assert (state.iteration, state.phase_starts) == (2, (2,))  # the state phase 1 began at
+    assert not (tmp_path / "run" / "phase2.npz").exists()  # phase 2 never began
+
+    cfg = from_mapping({**FORKED, "iterations": 5})
+    forked = fork_state(source, state, run_cfg, cfg)
+    result = train_in(tmp_path / "fork", cfg, LocalPool(cfg.env_id), forked, fork=source)
+    zero, from_zero = _train(cfg, tmp_path / "zero")
+    end, _ = checkpoint.load(tmp_path / "fork" / "checkpoint.npz")
+    np.testing.assert_array_equal(end.theta, zero.state.theta)
+    np.testing.assert_array_equal(end.obs.m2, zero.state.obs.m2)
+    assert (end.iteration, end.env_steps, end.phase_starts) == (5, zero.state.env_steps, (2,))
+    assert result.check.episodes == from_zero.check.episodes
+    rows, reference = (read_metrics(tmp_path / d / "metrics.csv") for d in ("fork", "zero"))
+    assert [{k: v for k, v in r.items() if k not in _TIMES} for r in rows] == [
+        {k: v for k, v in r.items() if k not in _TIMES} for r in reference
+    ]  # the run's two rows before the fork, then the fork's own
+    assert json.loads((tmp_path / "fork" / "fork.json").read_text())["iteration"] == 2
+    assert checkpoint.load(tmp_path / "fork" / "checkpoint.npz")[1] == cfg  # --resume goes on under cfg
+
+
+@pytest.mark.parametrize(
+    ("change", "begun", "iteration", "refusal"),
+    [
+        ({"step_size": 0.02}, (2,), 2, "step_size is 0.02, the run's is 0.05"),
+        ({"seed": 1}, (2,), 2, "seed is 1"),
+        ({"phases": [{"when_eval_above": 5.0, "step_size": 0.01}]}, (2,), 2, "phase 1's trigger"),
+        ({"phases": FORKED["phases"]}, (2,), 5, "phase 1, which the run has trained in, differs"),
+        ({"phases": [TRIGGERED["phases"][0], {"when_eval_above": 0.0}]}, (2,), 5, "phase 2's trigger"),
+        ({"phases": []}, (2,), 2, "phase 1 has begun in the run, and the config has no phase 1"),
+    ],
+)
+def test_a_fork_is_refused_where_its_config_could_have_changed_the_run_before_it(
+    change, begun, iteration, refusal
+):
+    run_cfg = from_mapping(TRIGGERED)
+    conflict = run_cfg.fork_conflict(from_mapping({**TRIGGERED, **change}), begun, iteration)
+    assert conflict is not None and refusal in conflict
+
+
+@pytest.mark.parametrize(
+    "change",
+    [
+        {"iterations": 9, "max_env_steps": 4000},  # the budget
+        {"phases": FORKED["phases"]},  # phase 1 at its start: nothing has run under it yet
+        {"phases": [TRIGGERED["phases"][0], {"from_iteration": 7, "step_size": 0.5}]},  # not yet due
+        {"phases": TRIGGERED["phases"][:1]},  # no next phase: the run began none either
+    ],
+)
+def test_a_fork_may_change_the_budget_and_what_has_not_acted_yet(change):
+    assert from_mapping(TRIGGERED).fork_conflict(from_mapping({**TRIGGERED, **change}), (2,), 2) is None
+
+
+def test_a_fork_of_a_solved_run_is_refused(tmp_path):
+    cfg = from_mapping(
+        {**TINY_SHAPED, "normalize_observations": False, "check_mean": 310.0, "iterations": 4}
+        | {"phases": [{"when_eval_above": 300.0, "step_size": 0.01}]}
+    )
+    _train(cfg, tmp_path / "run", pool=_ScriptedPool(0))  # phase 1 and the pass at one evaluation
+    source = tmp_path / "run" / "phase1.npz"
+    state, run_cfg = checkpoint.load(source)
+    with pytest.raises(ConfigError, match="shows the run solved by iteration 2"):
+        fork_state(source, state, run_cfg, run_cfg)
 
 
 def test_a_run_stops_at_its_env_step_budget_and_checks_its_answer(tmp_path):
