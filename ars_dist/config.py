@@ -259,16 +259,20 @@ class ARSConfig:
         bar = self.phases[len(begun)].get("when_check_above")
         return bar is not None and eval_mean >= bar
 
-    def fork_conflict(self, other: ARSConfig, begun: tuple[int, ...], iteration: int) -> str | None:
+    def fork_conflict(
+        self, other: ARSConfig, begun: tuple[int, ...], iteration: int, best_eval: float
+    ) -> str | None:
         """What of other differs from this run's config in a way that could have changed the run
-        by iteration (with phases begun at begun), or None: then other, run from zero, would have
-        reached the very same state there, and continuing that state under other is other's run.
+        by iteration (with phases begun at begun, best_eval its best cheap evaluation so far), or
+        None: then other, run from zero, would have reached the very same state there, and
+        continuing that state under other is other's run.
 
         Equal must be every key but the budget (iterations, max_env_steps) and tensorboard, every
         phase that has had an iteration run under it, and the trigger of each phase begun at
         iteration (by the evaluation just before it) and of the next one (it has not fired, so it
-        must not have under other either; a from_iteration trigger at iteration or later cannot
-        have).
+        must not have under other either). The next one may differ where it cannot have fired
+        under other either: a from_iteration trigger at iteration or later, or, where both are
+        when_eval_above, a bar above every evaluation so far (best_eval).
         """
         mine, theirs = self.to_dict(), other.to_dict()
         free = ("iterations", "max_env_steps", "tensorboard", "phases")
@@ -285,7 +289,13 @@ class ARSConfig:
             if k < len(begun) and there is None:
                 return f"phase {k + 1} has begun in the run, and the config has no phase {k + 1}"
             late = there is not None and there.get("from_iteration", -1) >= iteration
-            if k == len(begun) and (there is None or late):
+            unreached = (
+                here is not None
+                and there is not None
+                and {"when_eval_above"} == set(here) == set(there)
+                and there["when_eval_above"] > best_eval
+            )
+            if k == len(begun) and (there is None or late or unreached):
                 continue
             if here != there:
                 return f"phase {k + 1}'s trigger is {there}, the run's is {here}"

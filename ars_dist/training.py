@@ -27,7 +27,7 @@ from rlcore.config import ConfigError, dump_yaml
 from rlcore.envs import describe_env
 from rlcore.evaluation import EvalSummary
 from rlcore.files import atomic_write_bytes
-from rlcore.metrics import MetricsLog
+from rlcore.metrics import MetricsLog, read_metrics
 from rlcore.seeds import CONFIRM, EVAL, FINAL, SOLVE
 
 log = logging.getLogger("ars_dist")
@@ -139,7 +139,9 @@ def fork_state(source: Path, state: TrainState, run_cfg: ARSConfig, cfg: ARSConf
     Raises:
         ConfigError: cfg disagrees with the run, or the run was solved by the checkpoint.
     """
-    conflict = run_cfg.fork_conflict(cfg, state.phase_starts, state.iteration)
+    conflict = run_cfg.fork_conflict(
+        cfg, state.phase_starts, state.iteration, _best_eval_so_far(source, state)
+    )
     if conflict is not None:
         raise ConfigError(
             f"--fork: {conflict}; a fork must agree with its run until iteration {state.iteration}"
@@ -150,6 +152,19 @@ def fork_state(source: Path, state: TrainState, run_cfg: ARSConfig, cfg: ARSConf
             f"--fork: {solved} shows the run solved by iteration {state.iteration}, where it forks"
         )
     return dataclasses.replace(state, best_eval=float("-inf"))
+
+
+def _best_eval_so_far(source: Path, state: TrainState) -> float:
+    """The best cheap evaluation of source's run up to state, through any fork before it: a fork's
+    own best_eval counts from the fork, its metrics.csv holds the rows of the run it came from."""
+    metrics = source.parent / "metrics.csv"
+    rows = read_metrics(metrics) if metrics.is_file() else []
+    evals = [
+        float(r["eval/reward_mean"])
+        for r in rows
+        if r["eval/reward_mean"] and int(r["iteration"]) <= state.iteration
+    ]
+    return max([state.best_eval, *evals])
 
 
 def _evaluate_into(trainer: Trainer, row: dict[str, Any], run_dir: Path) -> None:

@@ -93,6 +93,39 @@ def test_a_fork_at_a_phase_start_trains_as_its_config_from_zero_bit_for_bit(tmp_
     assert checkpoint.load(tmp_path / "fork" / "checkpoint.npz")[1] == cfg  # --resume goes on under cfg
 
 
+def test_a_fork_may_move_the_next_phase_to_a_bar_no_evaluation_had_reached(tmp_path):
+    """Phase 2 at a bar between the evaluation that began phase 1 and the next one: the fork at
+    phase 1's start begins it where the config from zero does, and trains as it bit for bit."""
+    _train(from_mapping({**TRIGGERED, "iterations": 5}), tmp_path / "run")
+    evals = [
+        float(r["eval/reward_mean"])
+        for r in read_metrics(tmp_path / "run" / "metrics.csv")
+        if r["eval/reward_mean"]
+    ]
+    assert evals[1] > evals[0]  # iterations 2 and 4
+    bar = (evals[0] + evals[1]) / 2
+    cfg = from_mapping(
+        {**TRIGGERED, "iterations": 7}
+        | {"phases": [TRIGGERED["phases"][0], {"when_eval_above": bar, "step_size": 0.5}]}
+    )
+    source = tmp_path / "run" / "phase1.npz"
+    state, run_cfg = checkpoint.load(source)
+    train_in(
+        tmp_path / "fork", cfg, LocalPool(cfg.env_id), fork_state(source, state, run_cfg, cfg), fork=source
+    )
+    zero, _ = _train(cfg, tmp_path / "zero")
+    end, _ = checkpoint.load(tmp_path / "fork" / "checkpoint.npz")
+    assert end.phase_starts == zero.state.phase_starts == (2, 4)
+    np.testing.assert_array_equal(end.theta, zero.state.theta)
+    np.testing.assert_array_equal(end.obs.m2, zero.state.obs.m2)
+
+    reached = from_mapping({**TRIGGERED, "phases": [TRIGGERED["phases"][0], {"when_eval_above": evals[0]}]})
+    with pytest.raises(
+        ConfigError, match="phase 2's trigger"
+    ):  # the evaluation that began phase 1 reached it
+        fork_state(source, state, run_cfg, reached)
+
+
 @pytest.mark.parametrize(
     ("change", "begun", "iteration", "refusal"),
     [
@@ -108,7 +141,8 @@ def test_a_fork_is_refused_where_its_config_could_have_changed_the_run_before_it
     change, begun, iteration, refusal
 ):
     run_cfg = from_mapping(TRIGGERED)
-    conflict = run_cfg.fork_conflict(from_mapping({**TRIGGERED, **change}), begun, iteration)
+    # The run's best evaluation so far 0.0: every when_eval_above bar up to it has been reached.
+    conflict = run_cfg.fork_conflict(from_mapping({**TRIGGERED, **change}), begun, iteration, 0.0)
     assert conflict is not None and refusal in conflict
 
 
@@ -119,10 +153,12 @@ def test_a_fork_is_refused_where_its_config_could_have_changed_the_run_before_it
         {"phases": FORKED["phases"]},  # phase 1 at its start: nothing has run under it yet
         {"phases": [TRIGGERED["phases"][0], {"from_iteration": 7, "step_size": 0.5}]},  # not yet due
         {"phases": TRIGGERED["phases"][:1]},  # no next phase: the run began none either
+        {"phases": [TRIGGERED["phases"][0], {"when_eval_above": 1.0, "step_size": 0.5}]},  # above 0.0
     ],
 )
 def test_a_fork_may_change_the_budget_and_what_has_not_acted_yet(change):
-    assert from_mapping(TRIGGERED).fork_conflict(from_mapping({**TRIGGERED, **change}), (2,), 2) is None
+    conflict = from_mapping(TRIGGERED).fork_conflict(from_mapping({**TRIGGERED, **change}), (2,), 2, 0.0)
+    assert conflict is None
 
 
 def test_a_fork_of_a_solved_run_is_refused(tmp_path):
