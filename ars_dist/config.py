@@ -47,6 +47,7 @@ PHASE_KEYS = (
     "hull_angle_cost",
     "rollouts_per_direction",
     "replay_falls",
+    "action_noise",
 )
 
 
@@ -141,6 +142,13 @@ class ARSConfig:
         "training only: up to N of an iteration's directions (the first ones) run on the env seeds "
         "of the previous iteration's directions that had an episode end in a fall, in direction "
         "order, so the terrains the policy trips on are tried again; 0: every env seed fresh",
+    )
+    action_noise: float = option(
+        0.0,
+        "training only: std of a Gaussian noise added to every action of a training episode (then "
+        "clipped to the action bounds), drawn from the episode's env seed, so theta + v delta and "
+        "theta - v delta meet the same pushes; a walker trained so keeps a margin against falling. "
+        "0: none",
     )
     eval_every: int = option(10, "cheap evaluation of the current policy every N iterations (0: never)")
     eval_episodes: int = option(10, "episodes of the cheap evaluation (unmodified reward)")
@@ -420,6 +428,7 @@ def _check_values(cfg: ARSConfig) -> None:
         f"reward_clip: must be > 0 or null, got {cfg.reward_clip}",
     )
     require(cfg.action_cost >= 0, f"action_cost: must be >= 0, got {cfg.action_cost}")
+    require(cfg.action_noise >= 0, f"action_noise: must be >= 0, got {cfg.action_noise}")
     require(cfg.hull_angle_cost >= 0, f"hull_angle_cost: must be >= 0, got {cfg.hull_angle_cost}")
     require(
         cfg.hull_angle_cost == 0 or hull_angle(cfg.env_id) is not None,

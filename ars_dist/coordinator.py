@@ -240,6 +240,7 @@ class Trainer:
             cfg.fast_env,
             self.mirror,
             cfg.rollouts_per_direction,
+            cfg.action_noise,
         )
         tasks = [(k, int(d), int(e)) for k, (d, e) in enumerate(zip(direction_seeds, env_seeds, strict=True))]
         started = time.perf_counter()

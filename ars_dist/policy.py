@@ -11,6 +11,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from rlcore.seeds import ACTION_NOISE, seeds
+
 if TYPE_CHECKING:
     from ars_dist.config import ARSConfig
     from ars_dist.normalizer import RunningStat
@@ -55,6 +57,36 @@ class LinearPolicy:
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         return np.minimum(np.maximum(dot(self.weights, obs) + self.bias, self.low), self.high)
+
+
+class NoisyPolicy:
+    """A policy whose every action gets a Gaussian push (then the clip to the bounds): training
+    only (``action_noise``). The pushes are a pure function of the episode's env seed, so both
+    sides of a direction, on one env seed, meet the same ones.
+
+    Args:
+        policy: the deterministic policy.
+        noise: the pushes' std.
+        max_steps: the longest episode (the pushes of a whole episode are drawn at reset).
+    """
+
+    def __init__(self, policy: LinearPolicy, noise: float, max_steps: int):
+        self.policy = policy
+        self.noise = noise
+        self.shape = (max_steps, len(policy.low))
+        self.pushes = np.zeros(self.shape)
+        self.step = 0
+
+    def reset(self, seed: int) -> None:
+        self.policy.reset(seed)
+        rng = np.random.default_rng(seeds(seed, ACTION_NOISE, 0, 4))
+        self.pushes = self.noise * rng.standard_normal(self.shape)
+        self.step = 0
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        push = self.pushes[self.step]
+        self.step += 1
+        return np.minimum(np.maximum(self.policy.act(obs) + push, self.policy.low), self.policy.high)
 
 
 def normalization(cfg: ARSConfig, obs: RunningStat) -> tuple[np.ndarray, np.ndarray]:

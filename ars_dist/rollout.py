@@ -15,7 +15,7 @@ import numpy as np
 from ars_dist.config import ARSConfig
 from ars_dist.directions import direction
 from ars_dist.normalizer import RunningStat
-from ars_dist.policy import LinearPolicy
+from ars_dist.policy import LinearPolicy, NoisyPolicy
 from rlcore.envs import Mirror, Policy, hull_angle, rollout
 from rlcore.evaluation import EpisodeResult, EpisodeRunner
 from rlcore.fastwalker import make_fast_walker
@@ -98,6 +98,7 @@ class DirectionParams:
         fast_env: step BipedalWalker's bit-identical faster class (:mod:`rlcore.fastwalker`).
         mirror: make every direction symmetric under this mirror (None: no symmetry).
         rollouts: episodes per side of a direction, r+ and r- their means (rollouts_per_direction).
+        action_noise: std of the pushes added to every action (0: none).
     """
 
     theta: np.ndarray
@@ -110,6 +111,7 @@ class DirectionParams:
     fast_env: bool = False
     mirror: Mirror | None = None
     rollouts: int = 1
+    action_noise: float = 0.0
 
 
 def _mean(values: list[float]) -> float:
@@ -158,7 +160,9 @@ class DirectionRunner(EpisodeRunner):
             env_seeds = [env_seed, *(int(s) for s in seeds(env_seed, REPEAT, 0, params.rollouts - 1))]
             returns, raws, steps, stat, falls = [], [], 0, None, 0
             for theta in (params.theta + delta, params.theta - delta):
-                policy = LinearPolicy(theta, params.obs_mean, params.obs_std, self.low, self.high)
+                policy: Policy = LinearPolicy(theta, params.obs_mean, params.obs_std, self.low, self.high)
+                if params.action_noise:
+                    policy = NoisyPolicy(policy, params.action_noise, max_steps)
                 buffer = self._obs if params.collect_obs else None
                 episodes = []
                 for seed in env_seeds:

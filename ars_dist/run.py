@@ -200,11 +200,12 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _shaping(cfg: ARSConfig) -> str:
+    noise = f", action_noise={cfg.action_noise}" if cfg.action_noise else ""
     if not cfg.shaped:
-        return "none"
+        return "none" + noise
     return (
         f"fall_penalty={cfg.fall_penalty}, reward_clip={cfg.reward_clip}, reward_shift={cfg.reward_shift}, "
-        f"action_cost={cfg.action_cost}, hull_angle_cost={cfg.hull_angle_cost}"
+        f"action_cost={cfg.action_cost}, hull_angle_cost={cfg.hull_angle_cost}{noise}"
     )
 
 

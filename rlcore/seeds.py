@@ -12,8 +12,9 @@ import numpy as np
 
 # ARS: an iteration's directions and training envs, its cheap evaluation, its full check, the
 # final check of a run's answer, the confirmation of a passed full check; a direction's further
-# training episodes (rollouts_per_direction > 1), seeded from its env seed.
-TRAIN, EVAL, SOLVE, FINAL, CONFIRM, REPEAT = 0, 1, 2, 3, 4, 5
+# training episodes (rollouts_per_direction > 1) and a training episode's action noise, seeded from
+# its env seed.
+TRAIN, EVAL, SOLVE, FINAL, CONFIRM, REPEAT, ACTION_NOISE = 0, 1, 2, 3, 4, 5, 6
 # DQN: network initialization; an episode's env and exploration.
 DQN_INIT, DQN_EPISODE = 10, 11
 

@@ -115,6 +115,31 @@ def test_several_rollouts_per_direction_average_episodes_on_seeds_derived_from_i
     assert len({ep.reward for ep in episodes}) == 3  # three different episodes
 
 
+def test_action_noise_pushes_both_sides_of_a_direction_alike_from_the_episode_seed():
+    from ars_dist.directions import direction
+    from ars_dist.policy import NoisyPolicy
+    from rlcore.seeds import ACTION_NOISE, seeds
+
+    runner, env = DirectionRunner("BipedalWalker-v3"), make_env("BipedalWalker-v3")
+    theta, zero, one = np.random.default_rng(2).normal(scale=0.3, size=(4, 24)), np.zeros(24), np.ones(24)
+    clean = DirectionParams(theta, zero, one, 0.1, False, 150)
+    pushed = DirectionParams(theta, zero, one, 0.1, False, 150, action_noise=0.2)
+    [res] = runner.run_directions(pushed, [(0, 7, 8)])
+    assert res.r_plus != runner.run_directions(clean, [(0, 7, 8)])[0].r_plus  # the pushes act
+    pushes = 0.2 * np.random.default_rng(seeds(8, ACTION_NOISE, 0, 4)).standard_normal((150, 4))
+    for sign, r in ((1, res.r_plus), (-1, res.r_minus)):
+        policy = LinearPolicy(theta + sign * 0.1 * direction(7, theta.shape), zero, one, -one[:4], one[:4])
+        obs, _ = env.reset(seed=8)  # by hand: gymnasium's own loop with the same pushes
+        total, done, step = 0.0, False, 0
+        while not done and step < 150:
+            action = np.clip(policy.act(obs) + pushes[step], -1.0, 1.0)
+            obs, reward, terminated, truncated, _ = env.step(action)
+            total, done, step = total + float(reward), terminated or truncated, step + 1
+        assert r == pytest.approx(total, abs=1e-9)
+        noisy = NoisyPolicy(policy, 0.2, 150)  # a pure function of the episode seed
+        assert rollout(env, noisy, 8, 150).reward == rollout(env, noisy, 8, 150).reward == r
+
+
 @pytest.mark.parametrize(
     ("env_id", "message"), [("NoSuchEnv-v0", "cannot make"), ("CartPole-v1", "Discrete")]
 )
