@@ -11,14 +11,15 @@ import pytest
 from ars_dist.checkpoint import LAST_MILE, CheckpointError, pretrained_path, resolve, shipped
 from ars_dist.config import from_json, load_config
 from rlcore.seeds import distinct_seeds
-from tests.conftest import run_cli
+from tests.conftest import ROOT, run_cli
 
-# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the bundled `default`
-# on seed 4 from the zero policy (`make run ARGS="--seed 4"`), and `pretrained:LAST_MILE`,
+# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the previous default
+# (WZ, now docs/calibration/WZ.yaml) on seed 4 from the zero policy, and `pretrained:LAST_MILE`,
 # `first_default` on seed 0 and then `last_mile --seed 300` from that walker (which shipped
 # at the default's path before; its stored init names it so).
 NOT_THETA = {"iterations", "max_env_steps", "init", "directions_per_task", "fast_env", "tensorboard"}
-TRAINED_BY = {"BipedalWalker-v3": ("default", 4, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
+WZ = str(ROOT / "docs" / "calibration" / "WZ.yaml")  # the default when it shipped
+TRAINED_BY = {"BipedalWalker-v3": (WZ, 4, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
 
 
 def test_the_shipped_policies_and_their_names():
@@ -48,10 +49,10 @@ def test_a_shipped_walker_is_plain_arrays_trained_by_a_bundled_config(name):
 
 @pytest.mark.slow
 @pytest.mark.timeout(4 * 3600)  # the suite's 600 s would stop it
-def test_make_run_trains_the_shipped_walker(tmp_path):
-    """`make run ARGS="--seed 4"` (the default on seed 4, 2 workers) ends with the shipped walker,
-    bit for bit (12 minutes on 2 cores: `make test-all`)."""
-    args = ["--workers", "2", "--seed", "4", "--out", str(tmp_path / "run")]
+def test_wz_on_seed_4_trains_the_shipped_walker(tmp_path):
+    """WZ on seed 4 (2 workers; `make run ARGS="--seed 4"` while WZ was the default) ends with
+    the shipped walker, bit for bit (12-17 minutes on 2 cores: `make test-all`)."""
+    args = ["--config", WZ, "--workers", "2", "--seed", "4", "--out", str(tmp_path / "run")]
     done = run_cli("ars_dist.run", *args, timeout=4 * 3600)
     assert done.returncode == 0, done.stderr
     with np.load(tmp_path / "run" / "solved.npz") as ours, np.load(pretrained_path()) as shipped_walker:

@@ -5,7 +5,7 @@
 # passes on a lucky draw: 4 of the 7 walkers that passed it in V1's validation missed its bar on
 # 100 other episodes; with the confirmation, 2 of the 6 that passed in V2's did. How we chose
 # every number, and what it gives over seeds 0-9: docs/calibration.md (this is its candidate
-# WZ: V2 with winsorized returns from phase 2).
+# WZH: WZ, the default before it, with half the directions from phase 2).
 #
 # Phase 0 learns to walk on a per-step clipped reward ([-1, 1]: a fall costs -1, not -100, so
 # falling is not worse than standing still, the trap the raw reward sets), h 32, b 16,
@@ -14,8 +14,9 @@
 # shows a walker (mean >= 100), phase 1 trains on the unmodified reward (a fall costs -100
 # again) with 1000-step training episodes, which pay for covering ground fast, and a larger
 # noise (v 0.05), with which runs reached 280 sooner. From an evaluation of 280, phase 2 trains on
-# full-length episodes with a smaller step (0.02) and noise (0.03), still on the unmodified
-# reward, so the walker learns to stop falling before anything else: a walker that still trips
+# full-length episodes with a smaller step (0.02) and noise (0.03), and half the directions (h 16,
+# b 8: a step of 16 goes about as far as one of 32 there, at half the env steps), still on the
+# unmodified reward, so the walker learns to stop falling before anything else: a walker that still trips
 # in 5-10% of episodes is hard to repair later. There the update weighs the returns winsorized
 # at 3 robust stds below the iteration's median: a perturbation that falls on one terrain counts
 # as a bad episode, not as the -100 that would take over the step or, through sigma, shrink it
@@ -47,5 +48,7 @@ phases:
     max_episode_steps: null
     noise_std: 0.03
     fitness: winsorized
+    num_directions: 16
+    top_directions: 8
   - when_eval_above: 310
     fall_penalty: -10.0
