@@ -145,10 +145,9 @@ class ARSConfig:
     )
     action_noise: float = option(
         0.0,
-        "training only: std of a Gaussian noise added to every action of a training episode (then "
+        "training only: std of a Gaussian push added to every action of a training episode (then "
         "clipped to the action bounds), drawn from the episode's env seed, so theta + v delta and "
-        "theta - v delta meet the same pushes; a walker trained so keeps a margin against falling. "
-        "0: none",
+        "theta - v delta meet the same pushes; 0: none",
     )
     eval_every: int = option(10, "cheap evaluation of the current policy every N iterations (0: never)")
     eval_episodes: int = option(10, "episodes of the cheap evaluation (unmodified reward)")

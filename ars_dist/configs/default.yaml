@@ -16,14 +16,14 @@
 # noise (v 0.05), with which runs reached 280 sooner. From an evaluation of 280, phase 2 trains on
 # full-length episodes with a smaller step (0.02) and noise (0.03), and half the directions (h 16,
 # b 8: a step of 16 goes about as far as one of 32 there, at half the env steps), still on the
-# unmodified reward, so the walker learns to stop falling before anything else: a walker that still trips
-# in 5-10% of episodes is hard to repair later. There the update weighs the returns winsorized
-# at 3 robust stds below the iteration's median: a perturbation that falls on one terrain counts
-# as a bad episode, not as the -100 that would take over the step or, through sigma, shrink it
-# (benchmarks/direction_signal.py measures both). From 310, phase 3 puts a fall at -10 (from
-# V2; winsorized, a fall weighs as the floor whatever it costs, so it changes little): a walker
-# that reaches the flag scores ~364 less the env's torque charge (benchmarks/gait.py shows the
-# account), and the last points are torque.
+# unmodified reward, so the walker learns to stop falling before anything else: a walker that
+# still trips in 5-10% of episodes is hard to repair later. There the update weighs the returns
+# winsorized at 3 robust stds below the iteration's median: a perturbation that falls on one
+# terrain counts as a bad episode, not as the -100 that would take over the step or, through
+# sigma, shrink it (benchmarks/direction_signal.py measures both). From 310, phase 3 puts a fall
+# at -10 (from V2; winsorized, a fall weighs as the floor whatever it costs, so it changes
+# little): a walker that reaches the flag scores ~364 less the env's torque charge
+# (benchmarks/gait.py shows the account), and the last points are torque.
 # A run that has not begun to walk within 6 M env steps restarts (deterministically) from zero.
 num_directions: 32
 top_directions: 16
