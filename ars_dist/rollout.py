@@ -160,9 +160,9 @@ class DirectionRunner(EpisodeRunner):
             env_seeds = [env_seed, *(int(s) for s in seeds(env_seed, REPEAT, 0, params.rollouts - 1))]
             returns, raws, steps, stat, falls = [], [], 0, None, 0
             for theta in (params.theta + delta, params.theta - delta):
-                policy: Policy = LinearPolicy(theta, params.obs_mean, params.obs_std, self.low, self.high)
-                if params.action_noise:
-                    policy = NoisyPolicy(policy, params.action_noise, max_steps)
+                linear = LinearPolicy(theta, params.obs_mean, params.obs_std, self.low, self.high)
+                noise = params.action_noise
+                policy: Policy = NoisyPolicy(linear, noise, max_steps) if noise else linear
                 buffer = self._obs if params.collect_obs else None
                 episodes = []
                 for seed in env_seeds:
