@@ -13,7 +13,7 @@ from ars_dist.config import from_json, load_config
 from rlcore.seeds import distinct_seeds
 from tests.conftest import ROOT, run_cli
 
-# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the previous default
+# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, an earlier default
 # (WZ, now docs/calibration/WZ.yaml) on seed 4 from the zero policy, and `pretrained:LAST_MILE`,
 # `first_default` on seed 0 and then `last_mile --seed 300` from that walker (which shipped
 # at the default's path before; its stored init names it so).

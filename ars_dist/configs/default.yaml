@@ -5,7 +5,8 @@
 # passes on a lucky draw: 4 of the 7 walkers that passed it in V1's validation missed its bar on
 # 100 other episodes; with the confirmation, 2 of the 6 that passed in V2's did. How we chose
 # every number, and what it gives over seeds 0-9: docs/calibration.md (this is its candidate
-# WZH: WZ, the default before it, with half the directions from phase 2).
+# WZHR: WZH, the default before it, with a deadline on phase 2; WZH is WZ with half the
+# directions from phase 2).
 #
 # Phase 0 learns to walk on a per-step clipped reward ([-1, 1]: a fall costs -1, not -100, so
 # falling is not worse than standing still, the trap the raw reward sets), h 32, b 16,
@@ -24,7 +25,10 @@
 # at -10 (from V2; winsorized, a fall weighs as the floor whatever it costs, so it changes
 # little): a walker that reaches the flag scores ~364 less the env's torque charge
 # (benchmarks/gait.py shows the account), and the last points are torque.
-# A run that has not begun to walk within 6 M env steps restarts (deterministically) from zero.
+# A run that has not reached an evaluation of 280 (phase 2) within 9 M env steps of its start
+# restarts (deterministically, with new draws) from zero, at most 3 times: under WZH the seeds
+# whose phase 1 was slow to reach 280 were the ones that failed, and over seeds 0-9 the new
+# attempts solved two of the three seeds that restart.
 num_directions: 32
 top_directions: 16
 step_size: 0.04
@@ -34,7 +38,8 @@ max_episode_steps: 1200
 check_mean: 310
 check_max_falls: 0.02
 confirm_episodes: 100
-restart_env_steps: 6000000
+restart_env_steps: 9000000
+restart_phase: 2
 max_restarts: 3
 iterations: 5000
 max_env_steps: 25000000
