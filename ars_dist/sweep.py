@@ -47,6 +47,7 @@ COLUMNS = (
     "solved",
     "iteration",
     "env_steps",
+    "restarts",
     "training_seconds",
     "best_eval",
     "check_mean",
@@ -184,7 +185,10 @@ def row_of(trial: Trial, status: str) -> dict[str, Any]:
     row["status"] = status
     path = Path(trial.run_dir) / "result.json"
     metrics = Path(trial.run_dir) / "metrics.csv"
-    if not path.is_file() and metrics.is_file() and (rows := read_metrics(metrics)):
+    rows = read_metrics(metrics) if metrics.is_file() else []
+    if rows:  # how often the run went back to its start (restart_env_steps)
+        row["restarts"] = int(rows[-1].get("train/restarts") or 0)
+    if not path.is_file() and rows:
         evals = [float(r["eval/reward_mean"]) for r in rows if r.get("eval/reward_mean")]
         row |= {
             "iteration": int(rows[-1]["iteration"]),
@@ -209,12 +213,12 @@ def row_of(trial: Trial, status: str) -> dict[str, Any]:
 
 def markdown(rows: list[dict[str, Any]]) -> str:
     """The results table in Markdown."""
-    head = ["config", "seed", "status", "solved", "iteration", "env steps", "training s", "best eval"]
-    head += ["check mean", "falls"]
+    head = ["config", "seed", "status", "solved", "iteration", "env steps", "restarts", "training s"]
+    head += ["best eval", "check mean", "falls"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         cells = [r["config"], r["seed"], r["status"], r["solved"], r["iteration"], r["env_steps"]]
-        cells += [r["training_seconds"], r["best_eval"], r["check_mean"], r["check_falls"]]
+        cells += [r["restarts"], r["training_seconds"], r["best_eval"], r["check_mean"], r["check_falls"]]
         lines.append("| " + " | ".join("-" if c is None else str(c) for c in cells) + " |")
     return "\n".join(lines) + "\n"
 
@@ -358,7 +362,8 @@ def _lines() -> Any:
             verdict = "solved" if row["solved"] else "not solved"
             print(
                 f"{t.name}: {verdict} at iteration {row['iteration']}, {row['env_steps']} env steps, "
-                f"{row['training_seconds']} s; check {row['check_mean']} (falls {row['check_falls']})",
+                f"{row['restarts']} restarts, {row['training_seconds']} s; "
+                f"check {row['check_mean']} (falls {row['check_falls']})",
                 flush=True,
             )
 

@@ -69,22 +69,22 @@ def table(record: dict) -> str:
         f"Config `{args['config']}`, {args['workers_per_trial']} workers per seed, budget "
         f"{args['max_env_steps'] / 1e6:g} M env steps: **{solved} of {len(rows)} seeds solved**.",
         "",
-        "| seed | solved | iteration | env steps | training min | full check (and confirmation) | falls "
-        f"| {FRESH_EPISODES} fresh episodes (--seed {FRESH_SEED}) |",
-        "|---|---|---|---|---|---|---|---|",
+        "| seed | solved | iteration | env steps | restarts | training min | full check (and confirmation) "
+        f"| falls | {FRESH_EPISODES} fresh episodes (--seed {FRESH_SEED}) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         fresh = f"{r['fresh_mean']:.1f}, {100 * r['fresh_falls']:.3g}% falls" if "fresh_mean" in r else "-"
         lines.append(
             f"| {r['seed']} | {'yes' if r['solved'] else 'no'} | {r['iteration']} | {r['env_steps']:,} | "
-            f"{r['training_seconds'] / 60:.1f} | {r['check_mean']:.1f} | {100 * r['check_falls']:.3g}% | "
-            f"{fresh} |"
+            f"{r.get('restarts', '-')} | {r['training_seconds'] / 60:.1f} | {r['check_mean']:.1f} | "
+            f"{100 * r['check_falls']:.3g}% | {fresh} |"
         )
     if median is None:
-        lines.append(f"| median of {len(rows)} | not solved by the median seed | | | | | | |")
+        lines.append(f"| median of {len(rows)} | not solved by the median seed | | | | | | | |")
     else:
         minutes = median["training_seconds"] / 60
-        lines.append(f"| median of {len(rows)} | | | {median['env_steps']:,.0f} | {minutes:.1f} | | | |")
+        lines.append(f"| median of {len(rows)} | | | {median['env_steps']:,.0f} | | {minutes:.1f} | | | |")
     lines.append("")
     lines += [f"- {target}: {'met' if met else 'MISSED'}" for target, met in record["targets"].items()]
     lines.append(f"- {holding(rows)}")

@@ -18,6 +18,7 @@ from ars_dist.normalizer import RunningStat
 from ars_dist.policy import normalization
 from ars_dist.rollout import DirectionResult, LocalPool
 from ars_dist.run import summary_line
+from ars_dist.sweep import Trial, row_of
 from ars_dist.training import RunResult, fork_state, train, train_in
 from rlcore.config import ConfigError
 from rlcore.evaluation import EpisodeResult, EvalSummary
@@ -407,6 +408,7 @@ def test_a_run_that_plateaus_below_a_later_phase_restarts_with_its_phases(tmp_pa
     first = restarts.index(1)
     assert phases[first] == 0 and 1 in phases[:first] and phases[-1] == 1  # phase 1 again after it
     assert restarts[-1] == whole.state.restarts == 1 and len(whole.state.phase_starts) == 1
+    assert row_of(Trial("plateau", 0, {}, str(tmp_path / "whole")), "done")["restarts"] == 1  # a sweep's row
 
     _train(from_mapping({**PLATEAU, "iterations": first}), tmp_path / "split")
     state, cfg = checkpoint.load(tmp_path / "split" / "checkpoint.npz")

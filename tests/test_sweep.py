@@ -59,9 +59,9 @@ def test_a_two_trial_sweep_equals_the_cli_runs_bit_for_bit(full_run, tmp_path):
     assert done.returncode == 0, done.stderr
     _same_run(out / "runs" / "tiny__seed0", full_run)  # full_run: the same config, seed 0, 2 workers
     rows = json.loads((out / "results.json").read_text())
-    assert [(r["config"], r["seed"], r["status"], r["iteration"]) for r in rows] == [
-        ("tiny", 0, "done", 4),
-        ("tiny", 1, "done", 4),
+    assert [(r["config"], r["seed"], r["status"], r["iteration"], r["restarts"]) for r in rows] == [
+        ("tiny", 0, "done", 4, 0),
+        ("tiny", 1, "done", 4, 0),
     ]
     result = json.loads((full_run / "result.json").read_text())
     assert rows[0]["check_mean"] == round(result["check"]["mean"], 2)
@@ -203,10 +203,10 @@ def test_status_shows_where_each_trial_stands_and_writes_nothing(full_run, tmp_p
     assert done.returncode == 0, done.stderr
     rows = {line.split(" | ")[1]: line for line in done.stdout.splitlines() if line.startswith("| tiny")}
     result = json.loads((full_run / "result.json").read_text())
-    assert rows["0"].startswith(f"| tiny | 0 | done | False | 4 | {result['env_steps']} |")
+    assert rows["0"].startswith(f"| tiny | 0 | done | False | 4 | {result['env_steps']} | 0 |")
     second = read_metrics(stopped / "metrics.csv")[-1]
-    assert rows["1"].startswith(f"| tiny | 1 | unfinished | - | 2 | {second['env_steps']} |")
-    assert rows["2"] == "| tiny | 2 | not begun | - | - | - | - | - | - | - |"
+    assert rows["1"].startswith(f"| tiny | 1 | unfinished | - | 2 | {second['env_steps']} | 0 |")
+    assert rows["2"] == "| tiny | 2 | not begun | - | - | - | - | - | - | - | - |"
     assert "1 of 3 trials done" in done.stdout and sorted(out.rglob("*")) == before
     bad = run_cli("ars_dist.sweep", "--status", str(tmp_path))
     assert bad.returncode == 2
@@ -222,7 +222,7 @@ def test_time_to_solve_scores_each_solved_answer_on_fresh_episodes(tmp_path):
     from benchmarks.time_to_solve import holding, score_fresh, table
 
     rows = [
-        {"config": "default", "seed": s, "solved": solved, "iteration": 9, "env_steps": 10}
+        {"config": "default", "seed": s, "solved": solved, "iteration": 9, "env_steps": 10, "restarts": s}
         | {"training_seconds": 60.0, "check_mean": 311.0, "check_falls": 0.005}
         for s, solved in ((0, True), (1, False), (2, True))
     ]
@@ -236,5 +236,5 @@ def test_time_to_solve_scores_each_solved_answer_on_fresh_episodes(tmp_path):
     assert holding(rows).endswith("on 100 fresh episodes: 1 of 2")
     args = {"config": "default", "workers_per_trial": 2, "max_env_steps": 25_000_000}
     text = table({"rows": rows, "median": None, "targets": {}, "args": args})
-    assert "| 0 | yes | 9 | 10 | 1.0 | 311.0 | 0.5% | 312.5, 1% falls |" in text
-    assert "| 1 | no | 9 | 10 | 1.0 | 311.0 | 0.5% | - |" in text
+    assert "| 0 | yes | 9 | 10 | 0 | 1.0 | 311.0 | 0.5% | 312.5, 1% falls |" in text
+    assert "| 1 | no | 9 | 10 | 1 | 1.0 | 311.0 | 0.5% | - |" in text
