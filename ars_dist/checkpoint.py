@@ -5,7 +5,8 @@ Arrays: ``theta`` (n_act, n_obs); ``obs_mean``, ``obs_std`` (n_obs,) such that
 and ``obs_m2``; the counters ``iteration``, ``env_steps``, ``wall_seconds``, ``best_eval``;
 ``phase_starts`` (the iteration each training phase begun so far began at), ``restarts`` and
 ``restarted_at`` (how often the run restarted, and at how many env steps last),
-``replay_seeds`` (the env seeds the next iteration replays, see ``replay_falls``), ``config``
+``replay_seeds`` (the env seeds the next iteration replays, see ``replay_falls``), ``velocity``
+(the averaged step of ``momentum``), ``config``
 (the run's config as JSON) and ``format_version``. Random state needs no saving:
 every seed is a pure function of (config seed, iteration), see :mod:`ars_dist.directions`.
 """
@@ -28,10 +29,10 @@ from rlcore.files import CheckpointError, atomic_write_bytes, stored_config
 
 # 2 added phase_starts, restarts and restarted_at (the last two default to 0 when absent);
 # version 1 files (fixed-iteration phases only, never restarted) still load. replay_seeds came
-# later within version 2: a file without it replays nothing.
+# later within version 2: a file without it replays nothing; so did velocity (absent: zeros).
 FORMAT_VERSION = 2
 SUPPORTED = (1, 2)
-_KEYS_2 = ("phase_starts", "restarts", "restarted_at", "replay_seeds")
+_KEYS_2 = ("phase_starts", "restarts", "restarted_at", "replay_seeds", "velocity")
 _KEYS = (
     "format_version theta obs_mean obs_std obs_count obs_m2 iteration env_steps wall_seconds best_eval config"
 ).split()
@@ -61,6 +62,7 @@ class TrainState:
         restarts: how often the run has restarted from its start (see ``restart_env_steps``).
         restarted_at: env_steps at the last restart (0: never restarted).
         replay_seeds: env seeds of the last iteration's directions that fell (``replay_falls``).
+        velocity: (n_act, n_obs) the last averaged step (``momentum``); None: zeros.
     """
 
     theta: np.ndarray
@@ -73,6 +75,11 @@ class TrainState:
     restarts: int = 0
     restarted_at: int = 0
     replay_seeds: tuple[int, ...] = ()
+    velocity: np.ndarray = None  # type: ignore[assignment]  # set to zeros by __post_init__
+
+    def __post_init__(self) -> None:
+        if self.velocity is None:
+            self.velocity = np.zeros_like(self.theta)
 
     @classmethod
     def initial(cls, n_act: int, n_obs: int) -> TrainState:
@@ -128,6 +135,7 @@ def save(path: Path, state: TrainState, cfg: ARSConfig) -> None:
         restarts=np.int64(state.restarts),
         restarted_at=np.int64(state.restarted_at),
         replay_seeds=np.array(state.replay_seeds, dtype=np.int64),
+        velocity=state.velocity,
         config=np.array(cfg.to_json()),
     )
     atomic_write_bytes(Path(path), buffer.getvalue())
@@ -158,7 +166,13 @@ def load(path: Path) -> tuple[TrainState, ARSConfig]:
     for key in ("obs_mean", "obs_std", "obs_m2"):
         if arrays[key].shape != (n_obs,):
             raise CheckpointError(f"{path}: {key} has shape {arrays[key].shape}, theta {theta.shape}")
-    if not all(np.isfinite(arrays[k]).all() for k in ("theta", "obs_mean", "obs_std", "obs_m2")):
+    velocity = later.get("velocity", np.zeros_like(theta)).astype(np.float64)
+    if velocity.shape != theta.shape:
+        raise CheckpointError(f"{path}: velocity has shape {velocity.shape}, theta {theta.shape}")
+    if not all(
+        np.isfinite(a).all()
+        for a in (theta, velocity, *(arrays[k] for k in ("obs_mean", "obs_std", "obs_m2")))
+    ):
         raise CheckpointError(f"{path}: holds non-finite values")
     obs = RunningStat(int(arrays["obs_count"]), arrays["obs_mean"].astype(np.float64), arrays["obs_m2"])
     iteration = int(arrays["iteration"])
@@ -180,6 +194,7 @@ def load(path: Path) -> tuple[TrainState, ARSConfig]:
         int(later.get("restarts", 0)),
         int(later.get("restarted_at", 0)),
         tuple(int(s) for s in later.get("replay_seeds", ())),
+        velocity,
     )
     return state, cfg
 

@@ -39,6 +39,7 @@ PHASE_KEYS = (
     "winsor_k",
     "step_size_decay",
     "noise_std_decay",
+    "momentum",
     "max_episode_steps",
     "fall_penalty",
     "reward_clip",
@@ -107,6 +108,13 @@ class ARSConfig:
     )
     step_size_decay: float = option(1.0, "alpha at iteration i is step_size * step_size_decay**i")
     noise_std_decay: float = option(1.0, "v at iteration i is noise_std * noise_std_decay**i")
+    momentum: float = option(
+        0.0,
+        "beta: theta moves by an exponential average of the ARS steps, velocity <- beta * velocity + "
+        "(1 - beta) * step, so each step is as long as alpha makes it and its noise is averaged over "
+        "about (1 + beta) / (1 - beta) iterations; the velocity is saved and goes back to zero on a "
+        "restart; 0: the paper's step",
+    )
     max_episode_steps: int | None = option(
         None, "training episode cap; null uses the env's own limit (evaluation always does)"
     )
@@ -415,6 +423,7 @@ def _check_values(cfg: ARSConfig) -> None:
         f"fitness: must be one of {', '.join(FITNESS_CHOICES)}, got {cfg.fitness!r}",
     )
     require(cfg.winsor_k > 0, f"winsor_k: must be > 0, got {cfg.winsor_k}")
+    require(0 <= cfg.momentum < 1, f"momentum: must be in [0, 1), got {cfg.momentum}")
     for name in ("step_size_decay", "noise_std_decay"):
         value = getattr(cfg, name)
         require(0 < value <= 1, f"{name}: must be in (0, 1], got {value}")

@@ -144,6 +144,7 @@ class Trainer:
         self.state = dataclasses.replace(
             state,
             theta=start.theta,
+            velocity=start.velocity,
             obs=start.obs,
             phase_starts=(),
             restarts=state.restarts + 1,
@@ -166,6 +167,7 @@ class Trainer:
         self.state = dataclasses.replace(
             state,
             theta=step.theta,
+            velocity=step.velocity,
             obs=_merged_stats(state.obs, results, i, self.mirror),
             iteration=i + 1,
             env_steps=state.env_steps + steps,
@@ -216,6 +218,8 @@ class Trainer:
             cfg.sigma_rewards,
             cfg.fitness,
             cfg.winsor_k,
+            cfg.momentum,
+            self.state.velocity,
         )
         if step.skipped:
             log.warning("iteration %d: all %d rewards equal (sigma = 0), update skipped", i, 2 * len(results))

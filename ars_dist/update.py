@@ -5,6 +5,8 @@ r = the returns, or with ``fitness: ranks`` their centered ranks (Salimans et al
 sigma = std of the rewards named by ``sigma_rewards``
 keep the b directions with the largest max(r+_i, r-_i)
 theta <- theta + alpha / (b * sigma) * sum_i (r+_i - r-_i) * delta_i
+    (with ``momentum`` beta > 0, theta <- theta + velocity, velocity <- beta * velocity +
+    (1 - beta) * that step)
 """
 
 from __future__ import annotations
@@ -22,12 +24,14 @@ class Step:
 
     Attributes:
         theta: (n_act, n_obs) the new weights (the old ones when skipped).
+        velocity: (n_act, n_obs) the averaged step that moved theta (the old one when skipped).
         sigma: std of the rewards that normalize the step (1.0 for 'none').
         top: (b,) indices of the directions used, best first.
         skipped: True when sigma was 0 (every reward equal) and theta was left unchanged.
     """
 
     theta: np.ndarray
+    velocity: np.ndarray
     sigma: float
     top: np.ndarray
     skipped: bool
@@ -84,6 +88,8 @@ def ars_step(
     sigma_rewards: str = "all",
     fitness: str = "returns",
     winsor_k: float = WINSOR_K,
+    momentum: float = 0.0,
+    velocity: np.ndarray | None = None,
 ) -> Step:
     """One ARS update.
 
@@ -98,6 +104,8 @@ def ars_step(
         fitness: 'returns' (the paper), or r+ and r- replaced before the selection, sigma and the
             step by the centered ranks of all 2h returns ('ranks') or by the 2h returns
             :func:`winsorized` ('winsorized', ``winsor_k`` robust stds below the median).
+        momentum: beta; 0 (the paper) moves theta by this iteration's step alone.
+        velocity: the previous iteration's averaged step (default: zeros).
     """
     r_plus, r_minus = fitness_values(r_plus, r_minus, fitness, winsor_k)
     best = top_indices(r_plus, r_minus, top)
@@ -109,8 +117,12 @@ def ars_step(
         sigma = 1.0
     else:
         raise ValueError(f"sigma_rewards: unknown {sigma_rewards!r}")
+    velocity = np.zeros_like(theta) if velocity is None else velocity
     if sigma == 0.0:
-        return Step(theta, sigma, best, skipped=True)
+        return Step(theta, velocity, sigma, best, skipped=True)
     weights = r_plus[best] - r_minus[best]
     gradient = dot(weights, deltas[best])  # not BLAS: the same bits on every CPU
-    return Step(theta + step_size / (top * sigma) * gradient, sigma, best, skipped=False)
+    step = step_size / (top * sigma) * gradient
+    if momentum > 0:  # else the paper's step, bit for bit
+        step = momentum * velocity + (1 - momentum) * step
+    return Step(theta + step, step, sigma, best, skipped=False)

@@ -268,3 +268,20 @@ def test_benchmarks_direction_signal_splits_a_step_into_its_falls_and_the_rest()
     assert steps["returns"] == pytest.approx(4 / np.hypot(4, 155))
     assert signal.main(["pretrained", "--sets", "1"]) == 2
     assert signal.main(["pretrained", "--top", "40"]) == 2
+
+
+def test_momentum_averages_the_steps_and_zero_is_the_paper_step():
+    rng = np.random.default_rng(5)
+    theta, deltas = rng.normal(size=(2, 3)), rng.normal(size=(6, 2, 3))
+    r_plus, r_minus = rng.normal(size=6), rng.normal(size=6)
+    paper = ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all")
+    np.testing.assert_array_equal(paper.theta, theta + paper.velocity)  # the step it took
+    zero = ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all", momentum=0.0, velocity=np.ones((2, 3)))
+    np.testing.assert_array_equal(zero.theta, paper.theta)  # beta 0 ignores the velocity
+    before = rng.normal(size=(2, 3))
+    step = ars_step(theta, deltas, r_plus, r_minus, 0.1, 4, "all", momentum=0.75, velocity=before)
+    expected = 0.75 * before + 0.25 * paper.velocity
+    np.testing.assert_allclose(step.velocity, expected, rtol=1e-12)
+    np.testing.assert_array_equal(step.theta, theta + step.velocity)
+    flat = ars_step(theta, deltas, np.ones(6), np.ones(6), 0.1, 4, "all", momentum=0.75, velocity=before)
+    assert flat.skipped and flat.theta is theta and flat.velocity is before  # sigma 0: nothing moves

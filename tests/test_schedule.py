@@ -458,3 +458,41 @@ def test_the_env_seeds_that_fell_are_replayed_next_iteration_and_survive_a_resum
     np.testing.assert_array_equal(resumed.state.theta, trainer.state.theta)
     with pytest.raises(ConfigError, match=r"replay_falls: must be in \[0, num_directions=6\], got 7"):
         from_mapping({**base, "replay_falls": 7})
+
+
+def test_momentum_resumes_with_its_velocity_and_a_restart_forgets_it(tmp_path):
+    cfg = from_mapping({**RESTARTING, "iterations": 9, "momentum": 0.5})
+    whole, _ = _train(cfg, tmp_path / "whole")
+    plain, _ = _train(from_mapping({**RESTARTING, "iterations": 9}), tmp_path / "plain")
+    assert not np.array_equal(whole.state.theta, plain.state.theta)
+    rows = read_metrics(tmp_path / "whole" / "metrics.csv")
+    first = [int(r["train/restarts"]) for r in rows].index(1)
+
+    _train(from_mapping({"iterations": first - 1}, base=cfg), tmp_path / "split")
+    state, stored = checkpoint.load(tmp_path / "split" / "checkpoint.npz")
+    assert state.velocity.any() and state.restarts == 0  # saved with the checkpoint
+    resumed, _ = _train(from_mapping({"iterations": 9}, base=stored), tmp_path / "split", state)
+    np.testing.assert_array_equal(resumed.state.theta, whole.state.theta)
+    np.testing.assert_array_equal(resumed.state.velocity, whole.state.velocity)
+
+    _train(from_mapping({"iterations": first}, base=cfg), tmp_path / "restarted")
+    state, _ = checkpoint.load(tmp_path / "restarted" / "checkpoint.npz")
+    assert state.restarts == 1 and not state.velocity.any()  # a restart forgets the velocity
+    with pytest.raises(ConfigError, match=r"momentum: must be in \[0, 1\), got 1.0"):
+        from_mapping({**RESTARTING, "momentum": 1.0})
+    with pytest.raises(ConfigError, match=r"momentum: must be in \[0, 1\), got -0.5"):
+        from_mapping({**TRIGGERED, "phases": [{"when_eval_above": 0, "momentum": -0.5}]})
+
+
+def test_a_checkpoint_without_a_velocity_loads_it_as_zeros_and_a_wrong_one_is_refused(tmp_path):
+    cfg = from_mapping(TINY_SHAPED)
+    state = TrainState.initial(4, 24)
+    checkpoint.save(tmp_path / "c.npz", state, cfg)
+    with np.load(tmp_path / "c.npz") as data:
+        arrays = {k: data[k] for k in data.files if k != "velocity"}
+    np.savez(tmp_path / "old.npz", **arrays)
+    loaded, _ = checkpoint.load(tmp_path / "old.npz")
+    assert loaded.velocity.shape == (4, 24) and not loaded.velocity.any()
+    np.savez(tmp_path / "bad.npz", **arrays, velocity=np.zeros((4, 23)))
+    with pytest.raises(checkpoint.CheckpointError, match=r"velocity has shape \(4, 23\), theta \(4, 24\)"):
+        checkpoint.load(tmp_path / "bad.npz")

@@ -1,0 +1,33 @@
+# WZHM2: WZHM with twice the step in every phase (alpha 0.08, from phase 2 0.04): averaged over
+# about 7 iterations, a step's noise is 0.38 as long as one iteration's, so twice alpha keeps it
+# shorter than WZHR's while the part that repeats goes twice as far.
+tensorboard: false
+num_directions: 32
+top_directions: 16
+step_size: 0.08
+momentum: 0.75
+noise_std: 0.03
+reward_clip: 1.0
+max_episode_steps: 1200
+check_mean: 310
+check_max_falls: 0.02
+confirm_episodes: 100
+restart_env_steps: 9000000
+restart_phase: 2
+max_restarts: 3
+iterations: 5000
+max_env_steps: 25000000
+phases:
+  - when_eval_above: 100
+    reward_clip: null
+    max_episode_steps: 1000
+    noise_std: 0.05
+  - when_eval_above: 280
+    step_size: 0.04
+    max_episode_steps: null
+    noise_std: 0.03
+    fitness: winsorized
+    num_directions: 16
+    top_directions: 8
+  - when_eval_above: 310
+    fall_penalty: -10.0
