@@ -2,6 +2,8 @@
 # evaluation of 100 to one of 280), the paper's step before and after it. WZHM1P is the same on
 # WZH, whose keys let it fork WZ's states at phase 1 (see calibration.md); this is the candidate
 # as it would ship, with WZHR's deadline on phase 2.
+# Its validation over seeds 0-9 (calibration.md, "WZHRM over seeds 0-9") reached 280 later on
+# every seed where phase 1 lasted and moved the median the wrong way: not kept.
 tensorboard: false
 num_directions: 32
 top_directions: 16
