@@ -2,6 +2,7 @@
 
     python benchmarks/time_to_solve.py [--seeds 0-9] [--config default] [--workers-per-trial 2]
                                        [--max-env-steps 25000000] [--out runs/time_to_solve/default]
+                                       [--json benchmarks/results/time_to_solve.json]
 
 Each seed is one trial of ``python -m ars_dist.sweep`` (the run ``python -m ars_dist.run --config
 C --seed S`` makes, bit for bit) that stops when its full check passes or at the env-step
@@ -11,7 +12,8 @@ that holds the same sweep is resumed (or just read, when it is done). Prints the
 table, the median over all seeds (an unsolved seed counts as slower than any solved one), the
 issue's targets and how many solved answers hold the bar on 100 fresh episodes (``python -m
 ars_dist.evaluate RUN --episodes 100 --seed 7``), draws every seed's learning curve into
-``OUT/curves.png`` and writes ``benchmarks/results/time_to_solve.json``.
+``OUT/curves.png`` and writes ``benchmarks/results/time_to_solve.json`` (the README's
+headline; ``--json`` writes another file, for a sweep on other seeds).
 """
 
 from __future__ import annotations
@@ -162,6 +164,7 @@ def main() -> None:
     p.add_argument("--workers-per-trial", type=int, default=2)
     p.add_argument("--max-env-steps", type=int, default=25_000_000, help="budget per seed")
     p.add_argument("--out", type=Path, help="sweep dir (default runs/time_to_solve/CONFIG)")
+    p.add_argument("--json", type=Path, default=RESULTS / "time_to_solve.json", help="results file")
     args = p.parse_args()
     from ars_dist.sweep import parse_seeds
 
@@ -172,7 +175,7 @@ def main() -> None:
     median = median_to_solve(rows)
     targets = verdicts(rows, median)
     record = {
-        "args": {**vars(args), "out": str(args.out)},
+        "args": {**vars(args), "out": str(args.out), "json": str(args.json)},
         "rows": rows,
         "median": median,
         "targets": targets,
@@ -195,8 +198,8 @@ def main() -> None:
         ],
         check=True,
     )
-    RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "time_to_solve.json").write_text(json.dumps(record, indent=1))
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps(record, indent=1))
 
 
 if __name__ == "__main__":
