@@ -11,15 +11,14 @@ import pytest
 from ars_dist.checkpoint import LAST_MILE, CheckpointError, pretrained_path, resolve, shipped
 from ars_dist.config import from_json, load_config
 from rlcore.seeds import distinct_seeds
-from tests.conftest import ROOT, run_cli
+from tests.conftest import run_cli
 
-# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, an earlier default
-# (WZ, now docs/calibration/WZ.yaml) on seed 4 from the zero policy, and `pretrained:LAST_MILE`,
+# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the default on seed 4
+# from the zero policy (`make run ARGS="--seed 4"`), and `pretrained:LAST_MILE`,
 # `first_default` on seed 0 and then `last_mile --seed 300` from that walker (which shipped
 # at the default's path before; its stored init names it so).
 NOT_THETA = {"iterations", "max_env_steps", "init", "directions_per_task", "fast_env", "tensorboard"}
-WZ = str(ROOT / "docs" / "calibration" / "WZ.yaml")  # the default when it shipped
-TRAINED_BY = {"BipedalWalker-v3": (WZ, 4, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
+TRAINED_BY = {"BipedalWalker-v3": ("default", 4, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
 
 
 def test_the_shipped_policies_and_their_names():
@@ -49,10 +48,10 @@ def test_a_shipped_walker_is_plain_arrays_trained_by_a_bundled_config(name):
 
 @pytest.mark.slow
 @pytest.mark.timeout(4 * 3600)  # the suite's 600 s would stop it
-def test_wz_on_seed_4_trains_the_shipped_walker(tmp_path):
-    """WZ on seed 4 (2 workers; `make run ARGS="--seed 4"` while WZ was the default) ends with
-    the shipped walker, bit for bit (12-17 minutes on 2 cores: `make test-all`)."""
-    args = ["--config", WZ, "--workers", "2", "--seed", "4", "--out", str(tmp_path / "run")]
+def test_the_default_on_seed_4_trains_the_shipped_walker(tmp_path):
+    """The default on seed 4 with 2 workers (`make run ARGS="--seed 4"`) ends with the shipped
+    walker, bit for bit (12-17 minutes on 2 cores: `make test-all`)."""
+    args = ["--workers", "2", "--seed", "4", "--out", str(tmp_path / "run")]
     done = run_cli("ars_dist.run", *args, timeout=4 * 3600)
     assert done.returncode == 0, done.stderr
     with np.load(tmp_path / "run" / "solved.npz") as ours, np.load(pretrained_path()) as shipped_walker:
@@ -78,7 +77,7 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert 355 < r["return_plus_charge"] < 370 and r["torque_charge"] > 20
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
     assert r["course_reached_min"] > 0.99  # at the flag
-    assert abs(r["hull_angle_mean"]) < 0.3  # it leans 0.24 rad (the default's other walkers ~0.6)
+    assert abs(r["hull_angle_mean"]) < 0.4  # it leans 0.30 rad (the default's other walkers ~0.6)
     assert 0 < r["saturated_share"] < 0.2 and 0 < r["excess_per_step"] < 0.2  # rarely past the clip
 
 
@@ -111,20 +110,25 @@ def test_the_account_on_hardcore_shows_where_the_walker_falls(tmp_path, monkeypa
 
 
 @pytest.mark.parametrize(
-    ("env_id", "finished"), [("BipedalWalker-v3", True), ("BipedalWalkerHardcore-v3", False)]
+    ("policy_name", "env_id", "finished", "fell"),
+    [
+        ("pretrained", "BipedalWalker-v3", True, False),  # at the flag
+        ("pretrained", "BipedalWalkerHardcore-v3", False, True),  # at the first obstacles
+        ("stationary", "BipedalWalkerHardcore-v3", False, False),  # upright to the time limit
+    ],
 )
-def test_an_episode_that_reaches_the_end_of_the_course_counts_as_finished(env_id, finished):
-    """The normal course's walker reaches its end; on Hardcore it does not, whether it falls or
-    stands stuck at an obstacle until the time limit (as on these two seeds): finished is not
+def test_a_finished_episode_is_one_at_the_end_of_the_course(policy_name, env_id, finished, fell):
+    """The normal course's walker reaches its end; on Hardcore it falls, and the study's
+    stationary policy stands upright until the time limit: neither finishes, so finished is not
     the same as not fallen."""
     from ars_dist.checkpoint import load_policy
+    from baselines.policies import StationaryPolicy
     from rlcore.evaluation import EpisodeRunner, EvalSummary, report
 
-    policy, _, _ = load_policy(pretrained_path(), env_id)
+    policy = load_policy(pretrained_path(), env_id)[0] if policy_name == "pretrained" else StationaryPolicy()
     runner = EpisodeRunner(env_id)
     summary = EvalSummary(tuple(runner.run_episodes(policy, [11, 12])))
     runner.close()
-    assert [e.finished for e in summary.episodes] == [finished] * 2
-    assert not any(e.fell for e in summary.episodes)
-    assert all(e.steps < runner.info.max_episode_steps for e in summary.episodes) == finished
+    assert [(e.finished, e.fell) for e in summary.episodes] == [(finished, fell)] * 2
+    assert all(e.steps < runner.info.max_episode_steps for e in summary.episodes) == (finished or fell)
     assert ("reached the end 100%" in report(summary, pretrained_path())) == finished
