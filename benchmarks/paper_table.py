@@ -19,7 +19,9 @@ count training rollouts only; its periodic evaluations run inside its clock.
 A row's run dir is reused when it is complete and resumed when interrupted, so a long table
 can be built over several calls; DQN and ARS runs are continued when a larger count is asked
 for, and read as they stood at the count asked (``--scale 0.1`` after a full run re-reads it).
-Prints a Markdown table and writes ``benchmarks/results/paper_table_scale{F}.json``.
+Writes ``benchmarks/results/paper_table_scale{F}.json`` and prints its table: the rows of this
+call, with those of earlier calls at the same scale that it did not run again (each row keeps
+the command that measured it).
 """
 
 from __future__ import annotations
@@ -167,8 +169,9 @@ def run_row(row: Row, count: int, out: Path, workers: int, seed: int) -> dict[st
     }
 
 
-def table(results: list[dict[str, Any]], scale: float, workers: int) -> str:
+def table(results: list[dict[str, Any]], scale: float) -> str:
     unit = {"baselines": "episodes", "dqn": "episodes", "ars": "iterations"}
+    workers = " or ".join(str(w) for w in sorted({r["workers"] for r in results if r["tool"] != "dqn"}))
     lines = [
         f"Paper table at scale {scale:g}"
         + (" (a reduced run, not the paper's counts)" if scale != 1 else "")
@@ -197,23 +200,40 @@ def main() -> None:
     args = p.parse_args()
     if not 0 < args.scale <= 1:
         p.error(f"--scale must be in (0, 1], got {args.scale:g}")
+    command = "python benchmarks/paper_table.py " + " ".join(sys.argv[1:])
     results = [
-        run_row(row, max(1, round(row.paper_count * args.scale)), args.out, args.workers, args.seed)
+        {
+            **run_row(row, max(1, round(row.paper_count * args.scale)), args.out, args.workers, args.seed),
+            "command": command,
+            "workers": args.workers,
+        }
         for row in ROWS
         if row.key in args.rows
     ]
-    print("\n" + table(results, args.scale, args.workers))
     RESULTS.mkdir(exist_ok=True)
     path = RESULTS / f"paper_table_scale{args.scale:g}.json"
+    rows = with_earlier_rows(results, path)
+    print("\n" + table(rows, args.scale))
     record = {
-        "command": "python benchmarks/paper_table.py " + " ".join(sys.argv[1:]),
+        "command": command,
         "scale": args.scale,
-        "workers": args.workers,
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
-        "rows": results,
+        "rows": rows,
     }
     path.write_text(json.dumps(record, indent=1))
     print(f"\nwrote {path}")
+
+
+def with_earlier_rows(results: list[dict[str, Any]], path: Path) -> list[dict[str, Any]]:
+    """results and the rows of path (an earlier call at this scale) they do not replace, in ROWS's order."""
+    earlier: list[dict[str, Any]] = []
+    if path.exists():
+        record = json.loads(path.read_text())
+        call = {"command": record["command"], "workers": record.get("workers")}  # a row's own keys win
+        earlier = [{**call, **r} for r in record["rows"]]
+    by_label = {r["row"]: r for r in earlier} | {r["row"]: r for r in results}
+    order = {row.label: i for i, row in enumerate(ROWS)}
+    return sorted(by_label.values(), key=lambda r: order.get(r["row"], len(order)))
 
 
 if __name__ == "__main__":
