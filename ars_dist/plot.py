@@ -47,6 +47,11 @@ def parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--x", choices=tuple(X_LABELS), default="iteration", help="x axis (default iteration)")
     p.add_argument("--band", choices=("minmax", "std"), default="minmax", help="band across runs")
+    p.add_argument(
+        "--each",
+        action="store_true",
+        help="draw every averaged run too, thin (a band ends with its shortest run)",
+    )
     p.add_argument("--title", help="figure title (default: by --kind)")
     return p
 
@@ -60,7 +65,8 @@ def _curve_figure(args: argparse.Namespace) -> None:
         for label, dirs in groups.items()
     ]
     ylabel = ylabel if metric == KINDS[args.kind][0] else metric
-    plot_curves(bands, args.out, ylabel, args.x, args.title or title, metric.startswith("eval/reward"))
+    solved = metric.startswith("eval/reward")
+    plot_curves(bands, args.out, ylabel, args.x, args.title or title, solved, args.each)
 
 
 def _hist_figure(args: argparse.Namespace) -> None:

@@ -15,7 +15,8 @@ runs nothing and reads the run dirs as they stand, so the figures and the table 
 from runs still under way (the table says which claims are still open).
 
 Draws ``OUT/study_alpha{A}.png`` (the 10-episode evaluation per iteration, averaged over the
-experiments with a min-max band, both readings side by side, as the study's three figures),
+experiments with a min-max band, both readings side by side, as the study's three figures; the
+mean ends where a reading's shortest run does, a solved one, and each run is drawn whole too),
 prints the claims table and writes ``benchmarks/results/study_readings.json``.
 """
 
@@ -229,7 +230,7 @@ def figure(out: Path, alpha: str, experiments: dict[str, dict[str, list[Experime
         return None
     path = out / f"study_alpha{alpha}.png"
     title = f"ARS alpha = {alpha}, mean of {EXPERIMENTS[alpha]} experiments (min-max band)"
-    cmd = [sys.executable, "-m", "ars_dist.plot", *dirs, "--label", *labels, "--out", str(path)]
+    cmd = [sys.executable, "-m", "ars_dist.plot", *dirs, "--label", *labels, "--each", "--out", str(path)]
     subprocess.run([*cmd, "--title", title], check=True)
     return path
 

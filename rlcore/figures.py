@@ -43,7 +43,11 @@ FORMATS = (".png", ".pdf", ".svg")
 
 @dataclass(frozen=True)
 class Band:
-    """Runs averaged on a common x grid: mean line and band edges, each (len(x),), and the band's name."""
+    """Runs averaged on a common x grid: mean line and band edges, each (len(x),), and the band's name.
+
+    ``members`` are the runs' own (x, y) series, whole: a run that goes on past the shortest one
+    is drawn there only by ``plot_curves(..., each=True)``.
+    """
 
     label: str
     x: np.ndarray
@@ -52,6 +56,7 @@ class Band:
     high: np.ndarray
     runs: int
     spread: str
+    members: tuple[tuple[np.ndarray, np.ndarray], ...] = ()
 
 
 def read_series(run_dir: Path, metric: str, x_key: str) -> tuple[np.ndarray, np.ndarray]:
@@ -90,7 +95,7 @@ def average(label: str, series: Sequence[tuple[np.ndarray, np.ndarray]], band: s
         low, high, spread = mean - ys.std(axis=0), mean + ys.std(axis=0), "mean +- 1 std"
     else:
         low, high, spread = ys.min(axis=0), ys.max(axis=0), "min to max"
-    return Band(label, grid, mean, low, high, len(series), spread)
+    return Band(label, grid, mean, low, high, len(series), spread, tuple(series))
 
 
 def group_runs(run_dirs: Sequence[Path], labels: Sequence[str] | None) -> dict[str, list[Path]]:
@@ -106,8 +111,14 @@ def group_runs(run_dirs: Sequence[Path], labels: Sequence[str] | None) -> dict[s
     return groups
 
 
-def plot_curves(bands: Sequence[Band], out: Path, ylabel: str, x_key: str, title: str, solved: bool) -> None:
-    """One line per band, with the spread across its runs shaded when it averages several."""
+def plot_curves(
+    bands: Sequence[Band], out: Path, ylabel: str, x_key: str, title: str, solved: bool, each: bool = False
+) -> None:
+    """One line per band, with the spread across its runs shaded when it averages several.
+
+    With ``each``, every run of a band of several is drawn too, thin and whole, so a run that
+    goes on after another has stopped (solved, or still under way) shows past the band's end.
+    """
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for band in bands:
         text = band.label if band.runs == 1 else f"{band.label}: mean of {band.runs} runs"
@@ -118,11 +129,17 @@ def plot_curves(bands: Sequence[Band], out: Path, ylabel: str, x_key: str, title
             ax.fill_between(
                 band.x, band.low, band.high, color=line.get_color(), alpha=0.2, lw=0, label=spread
             )
+            for i, (x, y) in enumerate(band.members if each else ()):
+                name = f"{band.label}: each run" if i == 0 else None
+                ax.plot(x, y, color=line.get_color(), lw=0.7, alpha=0.45, label=name)
     if solved:
         ax.axhline(SOLVED, color="black", linestyle="--", linewidth=1, label=f"solved ({SOLVED:g})")
     ax.set(title=title, xlabel=X_LABELS[x_key], ylabel=ylabel)
     ax.grid(alpha=0.3)
-    ax.legend()
+    if len(ax.get_legend_handles_labels()[1]) > 5:  # below the axes, where it hides no curve
+        ax.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
+    else:
+        ax.legend()
     save(fig, out)
 
 

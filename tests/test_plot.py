@@ -64,6 +64,10 @@ def test_runs_with_a_label_are_averaged_with_a_min_max_band(tmp_path):
     np.testing.assert_array_equal(band.x, [2, 4])
     np.testing.assert_array_equal(band.mean, [15, 20])
     np.testing.assert_array_equal((band.low, band.high), ([10, 10], [20, 30]))
+    assert [m[0].tolist() for m in band.members] == [[2, 4, 6], [2, 4]]  # each run whole, for --each
+    out = tmp_path / "each.png"
+    assert plot.main([str(a), str(b), "--label", "x", "x", "--each", "--out", str(out)]) == 0
+    assert is_png(out)
     std = figures.average("x", series, band="std")
     np.testing.assert_array_equal((std.low, std.high), ([10, 10], [20, 30]))  # +-std of 2 runs = min/max
     groups = figures.group_runs([a, b, a], ["p", "q", "p"])
