@@ -31,6 +31,7 @@ EVAL_TRIGGERS = ("when_eval_above", "when_check_above")
 # Keys a training phase may change: they act per iteration, so a phase boundary is just an iteration.
 PHASE_KEYS = (
     "num_directions",
+    "orthogonal_directions",
     "step_size",
     "noise_std",
     "top_directions",
@@ -60,6 +61,13 @@ class ARSConfig:
     num_directions: int = option(16, "h: noise directions sampled per iteration (2h rollouts)")
     top_directions: int | None = option(
         None, "b (the study's m): best directions used in the update, by max(r+, r-); null: all h"
+    )
+    orthogonal_directions: bool = option(
+        False,
+        "make an iteration's h directions orthogonal (Gram-Schmidt, each keeping its Gaussian norm; "
+        "in blocks of theta's size when h exceeds it): Choromanski et al. 2018's orthogonal "
+        "exploration (no gain measured on BipedalWalker: docs/calibration.md, OD); false: independent "
+        "Gaussians (the paper)",
     )
     step_size: float = option(0.02, "alpha: learning rate of the update")
     noise_std: float = option(0.03, "v: scale of the exploration noise, theta +/- v * delta")
@@ -374,6 +382,11 @@ def validate(cfg: ARSConfig) -> ARSConfig:
         not cfg.mirror or mirror(cfg.env_id) is not None,
         f"mirror: {cfg.env_id} has no known left-right mirror (rlcore.envs.MIRRORS has "
         f"{', '.join(sorted(MIRRORS))})",
+    )
+    orthogonal = cfg.orthogonal_directions or any(p.get("orthogonal_directions") for p in cfg.phases)
+    require(
+        not (cfg.mirror and orthogonal),
+        "orthogonal_directions: not with mirror (a symmetric direction has half the free weights)",
     )
     starts = [p["from_iteration"] for p in cfg.phases if "from_iteration" in p]
     require(starts == sorted(set(starts)), f"phases: from_iteration must increase, got {starts}")

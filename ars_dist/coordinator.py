@@ -18,7 +18,7 @@ import numpy as np
 from ars_dist import checkpoint
 from ars_dist.checkpoint import TrainState
 from ars_dist.config import ARSConfig
-from ars_dist.directions import directions, iteration_seeds
+from ars_dist.directions import directions, iteration_seeds, orthogonalized
 from ars_dist.normalizer import RunningStat
 from ars_dist.policy import LinearPolicy, linear_policy, normalization
 from ars_dist.rollout import DirectionParams, DirectionResult, RewardShaping
@@ -161,8 +161,13 @@ class Trainer:
         direction_seeds, env_seeds = iteration_seeds(cfg.seed, i, cfg.num_directions)
         replayed = state.replay_seeds[: cfg.replay_falls]
         env_seeds[: len(replayed)] = replayed
-        results, pool_seconds = self._rollouts(cfg, noise_std, direction_seeds, env_seeds)
-        step = self._update(cfg, results, direction_seeds, step_size)
+        deltas = directions(direction_seeds, state.theta.shape, self.mirror)
+        if cfg.orthogonal_directions:
+            deltas = orthogonalized(deltas)
+        results, pool_seconds = self._rollouts(
+            cfg, noise_std, direction_seeds, env_seeds, deltas if cfg.orthogonal_directions else None
+        )
+        step = self._update(cfg, results, deltas, step_size)
         steps = sum(r.steps for r in results)
         self.state = dataclasses.replace(
             state,
@@ -201,13 +206,13 @@ class Trainer:
         return cfg, cfg.step_size * cfg.step_size_decay**since, cfg.noise_std * cfg.noise_std_decay**since
 
     def _update(
-        self, cfg: ARSConfig, results: list[DirectionResult], direction_seeds: np.ndarray, step_size: float
+        self, cfg: ARSConfig, results: list[DirectionResult], deltas: np.ndarray, step_size: float
     ) -> Step:
-        """The ARS step of the iteration's rollouts; refuses a non-finite theta."""
+        """The ARS step of the iteration's rollouts along its (h, n_act, n_obs) unit directions;
+        refuses a non-finite theta."""
         i = self.state.iteration
         r_plus = np.array([r.r_plus for r in results])
         r_minus = np.array([r.r_minus for r in results])
-        deltas = directions(direction_seeds, self.state.theta.shape, self.mirror)
         step = ars_step(
             self.state.theta,
             deltas,
@@ -228,9 +233,15 @@ class Trainer:
         return step
 
     def _rollouts(
-        self, cfg: ARSConfig, noise_std: float, direction_seeds: np.ndarray, env_seeds: np.ndarray
+        self,
+        cfg: ARSConfig,
+        noise_std: float,
+        direction_seeds: np.ndarray,
+        env_seeds: np.ndarray,
+        deltas: np.ndarray | None = None,
     ) -> tuple[list[DirectionResult], float]:
-        """The +/- rollouts of every direction on the pool, in direction order, and their seconds."""
+        """The +/- rollouts of every direction on the pool, in direction order, and their seconds
+        (the workers draw each direction from its seed, or take it from deltas when given)."""
         mean, std = normalization(cfg, self.state.obs)
         shaping = RewardShaping.from_config(cfg)
         params = DirectionParams(
@@ -245,6 +256,7 @@ class Trainer:
             self.mirror,
             cfg.rollouts_per_direction,
             cfg.action_noise,
+            deltas,
         )
         tasks = [(k, int(d), int(e)) for k, (d, e) in enumerate(zip(direction_seeds, env_seeds, strict=True))]
         started = time.perf_counter()

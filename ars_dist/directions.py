@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ars_dist.policy import dot
 from rlcore.envs import Mirror
 from rlcore.seeds import TRAIN, seeds
 
@@ -39,6 +40,29 @@ def directions(
 ) -> np.ndarray:
     """(h, *shape) stack of the directions of direction_seeds."""
     return np.stack([direction(s, shape, mirror) for s in direction_seeds])
+
+
+def orthogonalized(deltas: np.ndarray) -> np.ndarray:
+    """deltas (h, *shape) made orthogonal, each keeping its own norm (Choromanski et al. 2018).
+
+    Gram-Schmidt in order within blocks of theta's size d (h > d directions cannot all be
+    orthogonal; each block is, as in the paper's orthogonal ensembles), then every direction
+    scaled back to the norm of the Gaussian it came from. Each is still standard normal on its
+    own (a uniform direction times a chi(d) length), but the h of an iteration span h
+    dimensions, so their step carries none of the noise of directions that overlap (a share
+    that grows with h / d). Sums by :func:`ars_dist.policy.dot`, not BLAS, so the bits are the
+    same on every CPU.
+    """
+    flat = deltas.reshape(len(deltas), -1)
+    d = flat.shape[1]
+    norms = np.sqrt(np.add.reduce(flat * flat, axis=1))
+    basis = np.empty_like(flat)
+    for i, row in enumerate(flat):
+        v = row.copy()
+        for j in range(i - i % d, i):
+            v -= dot(basis[j], v) * basis[j]
+        basis[i] = v / np.sqrt(dot(v, v))
+    return (basis * norms[:, None]).reshape(deltas.shape)
 
 
 def mirrored(theta: np.ndarray, mirror: Mirror) -> np.ndarray:

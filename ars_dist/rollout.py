@@ -99,6 +99,8 @@ class DirectionParams:
         mirror: make every direction symmetric under this mirror (None: no symmetry).
         rollouts: episodes per side of a direction, r+ and r- their means (rollouts_per_direction).
         action_noise: std of the pushes added to every action (0: none).
+        deltas: (h, n_act, n_obs) the iteration's unit directions, when the coordinator made
+            them (orthogonal_directions); None: each task's from its direction seed.
     """
 
     theta: np.ndarray
@@ -112,6 +114,7 @@ class DirectionParams:
     mirror: Mirror | None = None
     rollouts: int = 1
     action_noise: float = 0.0
+    deltas: np.ndarray | None = None
 
 
 def _mean(values: list[float]) -> float:
@@ -156,7 +159,11 @@ class DirectionRunner(EpisodeRunner):
         env = self.training_env(params.fast_env)
         max_steps = min(params.max_steps or self.info.max_episode_steps, self.info.max_episode_steps)
         for index, direction_seed, env_seed in tasks:
-            delta = params.noise_std * direction(direction_seed, params.theta.shape, params.mirror)
+            if params.deltas is None:
+                unit = direction(direction_seed, params.theta.shape, params.mirror)
+            else:
+                unit = params.deltas[index]
+            delta = params.noise_std * unit
             env_seeds = [env_seed, *(int(s) for s in seeds(env_seed, REPEAT, 0, params.rollouts - 1))]
             returns, raws, steps, stat, falls = [], [], 0, None, 0
             for theta in (params.theta + delta, params.theta - delta):

@@ -27,11 +27,18 @@ TINY = {
 
 # TINY with training-only shaping, so the shaped path is inside every bit-identity check.
 TINY_SHAPED = {**TINY, "reward_clip": 1.0, "fall_penalty": -10.0, "action_cost": 0.01}
-# TINY_SHAPED with 2 rollouts per direction and pushes on the actions from its third iteration:
-# train_tiny's config.
+# TINY_SHAPED with 2 rollouts per direction, pushes on the actions and orthogonal directions (sent
+# to the workers) from its third iteration: train_tiny's config.
 TINY_REFERENCE = {
     **TINY_SHAPED,
-    "phases": [{"from_iteration": 2, "rollouts_per_direction": 2, "action_noise": 0.05}],
+    "phases": [
+        {
+            "from_iteration": 2,
+            "rollouts_per_direction": 2,
+            "action_noise": 0.05,
+            "orthogonal_directions": True,
+        }
+    ],
 }
 
 

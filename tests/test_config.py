@@ -61,6 +61,10 @@ def test_a_file_sets_a_subset_and_flags_override(tmp_path):
             "rollouts_per_direction: must be >= 1",
         ),
         ({"hull_angle_cost": -0.1}, "hull_angle_cost: must be >= 0"),
+        (
+            {"mirror": True, "phases": [{"from_iteration": 2, "orthogonal_directions": True}]},
+            "orthogonal_directions: not with mirror",
+        ),
         ({"phases": [{"from_iteration": 2, "action_noise": -0.1}]}, "action_noise: must be >= 0"),
         (
             {"env_id": "Hopper-v5", "phases": [{"when_eval_above": 5, "hull_angle_cost": 0.5}]},

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import os
 import subprocess
 import sys
@@ -9,7 +11,7 @@ import sys
 import numpy as np
 import pytest
 
-from ars_dist.directions import direction, directions, iteration_seeds
+from ars_dist.directions import direction, directions, iteration_seeds, orthogonalized
 from ars_dist.normalizer import RunningStat
 from ars_dist.policy import LinearPolicy, dot
 from ars_dist.update import ars_step, centered_ranks, top_indices, winsorized
@@ -149,6 +151,19 @@ def test_directions_are_pure_functions_of_seeds():
     assert directions(d, (4, 24)).shape == (5, 4, 24)
 
 
+def test_orthogonal_directions_are_orthogonal_in_blocks_of_thetas_size_and_keep_their_norms():
+    deltas = directions(distinct_seeds(3, 10), (2, 3))  # h = 10 > d = 6: blocks of 6 and 4
+    ortho = orthogonalized(deltas)
+    flat, norms = ortho.reshape(10, 6), np.linalg.norm(deltas.reshape(10, 6), axis=1)
+    np.testing.assert_allclose(np.linalg.norm(flat, axis=1), norms)
+    for block in (flat[:6], flat[6:]):
+        gram = block @ block.T
+        np.testing.assert_allclose(gram, np.diag(np.diag(gram)), atol=1e-12)
+    assert abs(flat[0] @ flat[6]) > 1e-3  # the blocks are independent
+    np.testing.assert_allclose(ortho[[0, 6]], deltas[[0, 6]], rtol=1e-15)  # a block's first is its draw
+    np.testing.assert_array_equal(orthogonalized(deltas), ortho)
+
+
 def test_linear_policy_equals_normalized_formula():
     rng = np.random.default_rng(1)
     theta, mean, std = rng.normal(size=(4, 24)), rng.normal(size=24), rng.uniform(0.5, 2, 24)
@@ -174,11 +189,13 @@ def test_dot_is_tensordot():
     assert dot(w, x).shape == (4,) and dot(weights, deltas).shape == (4, 24)
 
 
-# The policy's action and the update, on random inputs of the walker's sizes, as one digest.
+# The policy's action, the update and orthogonal directions, on random inputs of the walker's sizes,
+# as one digest.
 _DIGEST = """
 import hashlib
 import numpy as np
 from ars_dist.policy import LinearPolicy
+from ars_dist.directions import orthogonalized
 from ars_dist.update import ars_step
 
 rng = np.random.default_rng(0)
@@ -189,6 +206,7 @@ for _ in range(20):
     out += [policy.act(obs) for obs in rng.normal(size=(50, 24))]
     deltas, r = rng.normal(size=(32, 4, 24)), rng.normal(size=(2, 32)) * 100
     out.append(ars_step(theta, deltas, r[0], r[1], 0.02, 16, "all", "returns").theta)
+    out.append(orthogonalized(deltas))
 print(hashlib.sha256(b"".join(a.tobytes() for a in out)).hexdigest())
 """
 
@@ -285,3 +303,27 @@ def test_momentum_averages_the_steps_and_zero_is_the_paper_step():
     np.testing.assert_array_equal(step.theta, theta + step.velocity)
     flat = ars_step(theta, deltas, np.ones(6), np.ones(6), 0.1, 4, "all", momentum=0.75, velocity=before)
     assert flat.skipped and flat.theta is theta and flat.velocity is before  # sigma 0: nothing moves
+
+
+def test_benchmarks_step_quality_pairs_each_gaussian_draw_with_its_orthogonal_one(tmp_path):
+    import yaml
+
+    import benchmarks.step_quality as quality
+    from tests.conftest import TINY
+
+    config = tmp_path / "tiny.yaml"
+    config.write_text(yaml.safe_dump({**TINY, "max_episode_steps": 30}))
+    state, cfg = quality.start(f"zero:{config}")
+    one = dataclasses.replace(cfg, num_directions=1, top_directions=1)
+    # one direction is its own orthogonal set: the same draws give the same steps
+    np.testing.assert_allclose(
+        quality.steps(state, one, 2, True), quality.steps(state, one, 2, False), rtol=1e-12
+    )
+    gaussian, orthogonal = (quality.steps(state, cfg, 2, o) for o in (False, True))
+    assert not np.allclose(gaussian, orthogonal) and not np.allclose(gaussian[0], gaussian[1])
+    out = tmp_path / "quality.json"
+    assert quality.main([f"zero:{config}", "--draws", "4", "--json", str(out)]) == 0
+    (row,) = json.loads(out.read_text())["rows"]
+    assert (row["h"], row["b"], row["theta_size"]) == (4, 2, 96)
+    assert -1 <= row["gaussian"] <= 1 and -1 <= row["orthogonal"] <= 1
+    assert quality.main([f"zero:{config}", "--draws", "2"]) == 2
