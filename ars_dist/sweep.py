@@ -85,21 +85,22 @@ def parse_seeds(items: list[str]) -> list[int]:
     return seeds
 
 
-def parse_grid(items: list[str]) -> list[dict[str, Any]]:
-    """Every combination of ``KEY=V1,V2,...`` items (values read as YAML scalars), in order."""
+def parse_grid(items: list[str], flag: str = "--grid") -> list[dict[str, Any]]:
+    """Every combination of ``KEY=V1,V2,...`` items (values read as YAML scalars), in order;
+    errors name flag, the command-line flag the items came from."""
     axes: list[tuple[str, list[Any]]] = []
     for item in items:
         key, eq, values = item.partition("=")
         if not eq or not key or not values:
-            raise ConfigError(f"--grid: expected KEY=V1,V2,..., got {item!r}")
+            raise ConfigError(f"{flag}: expected KEY=V1,V2,..., got {item!r}")
         if key not in FIELDS or key in ("seed", "phases"):
-            raise ConfigError(f"--grid: {key!r} is not a config key a grid can vary")
+            raise ConfigError(f"{flag}: {key!r} is not a config key a grid can vary")
         if key in (k for k, _ in axes):
-            raise ConfigError(f"--grid: {key!r} is given twice")
+            raise ConfigError(f"{flag}: {key!r} is given twice")
         try:
             parsed = [yaml.safe_load(v) for v in values.split(",")]
         except yaml.YAMLError:
-            raise ConfigError(f"--grid: cannot read the values of {key!r}: {values!r}") from None
+            raise ConfigError(f"{flag}: cannot read the values of {key!r}: {values!r}") from None
         axes.append((key, parsed))
     return [
         dict(zip([k for k, _ in axes], combo, strict=True))

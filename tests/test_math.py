@@ -305,10 +305,11 @@ def test_momentum_averages_the_steps_and_zero_is_the_paper_step():
     assert flat.skipped and flat.theta is theta and flat.velocity is before  # sigma 0: nothing moves
 
 
-def test_benchmarks_step_quality_pairs_each_gaussian_draw_with_its_orthogonal_one(tmp_path):
+def test_benchmarks_step_quality_pairs_each_draw_with_the_same_draw_under_a_change(tmp_path):
     import yaml
 
     import benchmarks.step_quality as quality
+    from ars_dist.config import from_mapping
     from tests.conftest import TINY
 
     config = tmp_path / "tiny.yaml"
@@ -316,14 +317,25 @@ def test_benchmarks_step_quality_pairs_each_gaussian_draw_with_its_orthogonal_on
     state, cfg = quality.start(f"zero:{config}")
     one = dataclasses.replace(cfg, num_directions=1, top_directions=1)
     # one direction is its own orthogonal set: the same draws give the same steps
-    np.testing.assert_allclose(
-        quality.steps(state, one, 2, True), quality.steps(state, one, 2, False), rtol=1e-12
+    orthogonal = dataclasses.replace(one, orthogonal_directions=True)
+    np.testing.assert_allclose(quality.steps(state, orthogonal, 2), quality.steps(state, one, 2), rtol=1e-12)
+    gaussian = quality.steps(state, cfg, 2)
+    assert not np.allclose(gaussian[0], gaussian[1])
+    assert not np.allclose(
+        quality.steps(state, dataclasses.replace(cfg, orthogonal_directions=True), 2), gaussian
     )
-    gaussian, orthogonal = (quality.steps(state, cfg, 2, o) for o in (False, True))
-    assert not np.allclose(gaussian, orthogonal) and not np.allclose(gaussian[0], gaussian[1])
     out = tmp_path / "quality.json"
-    assert quality.main([f"zero:{config}", "--draws", "4", "--json", str(out)]) == 0
+    argv = [f"zero:{config}", "--draws", "4", "--vs", "top_directions=1,4", "--json", str(out)]
+    assert quality.main(argv) == 0
     (row,) = json.loads(out.read_text())["rows"]
     assert (row["h"], row["b"], row["theta_size"]) == (4, 2, 96)
-    assert -1 <= row["gaussian"] <= 1 and -1 <= row["orthogonal"] <= 1
+    assert [c["change"] for c in row["changes"]] == [{"top_directions": 1}, {"top_directions": 4}]
+    for c in row["changes"]:
+        assert c["gain"] == pytest.approx(c["share"] - row["share"])  # the same pairs, paired
+    assert row["length"] > 0 and row["changes"][0]["length_ratio"] != 1.0
     assert quality.main([f"zero:{config}", "--draws", "2"]) == 2
+    assert quality.main([f"zero:{config}", "--vs", "top_directions=9"]) == 2  # b > h: refused
+    # the default (phases, restarts) flattens to the config of its first phase, which a change validates on
+    _, default = quality.start("zero:default")
+    assert (default.phases, default.reward_clip) == ((), 1.0)
+    assert from_mapping({"top_directions": 8}, base=default, source="--vs").top == 8
