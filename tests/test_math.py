@@ -309,7 +309,6 @@ def test_benchmarks_step_quality_pairs_each_draw_with_the_same_draw_under_a_chan
     import yaml
 
     import benchmarks.step_quality as quality
-    from ars_dist.config import from_mapping
     from tests.conftest import TINY
 
     config = tmp_path / "tiny.yaml"
@@ -335,6 +334,14 @@ def test_benchmarks_step_quality_pairs_each_draw_with_the_same_draw_under_a_chan
     assert row["length"] > 0 and row["changes"][0]["length_ratio"] != 1.0
     assert quality.main([f"zero:{config}", "--draws", "2"]) == 2
     assert quality.main([f"zero:{config}", "--vs", "top_directions=9"]) == 2  # b > h: refused
+
+
+def test_benchmarks_step_quality_flattens_the_default_and_names_its_flag_in_a_bad_change(capsys):
+    import benchmarks.step_quality as quality
+    from ars_dist.config import from_mapping
+
+    assert quality.main(["zero:default", "--vs", "no_such_key=1"]) == 2
+    assert capsys.readouterr().err == "error: --vs: 'no_such_key' is not a config key a grid can vary\n"
     # the default (phases, restarts) flattens to the config of its first phase, which a change validates on
     _, default = quality.start("zero:default")
     assert (default.phases, default.reward_clip) == ((), 1.0)
