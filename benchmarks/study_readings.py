@@ -219,11 +219,11 @@ def claims_table(experiments: dict[str, dict[str, list[Experiment | None]]]) -> 
 
 
 def figure(out: Path, alpha: str, experiments: dict[str, dict[str, list[Experiment | None]]]) -> Path | None:
-    """OUT/study_alpha{A}.png from the runs that have started; None when none has."""
+    """OUT/study_alpha{A}.png from the runs that have been evaluated; None when none has."""
     dirs, labels = [], []
     for reading in READINGS:
         for r in experiments[reading][alpha]:
-            if r is not None:
+            if r is not None and r.mean_evaluation is not None:  # a run just begun has no curve yet
                 dirs.append(r.run_dir)
                 labels.append(LABELS[reading])
     if not dirs:

@@ -92,3 +92,18 @@ def test_claims_stay_open_until_the_runs_decide_them(readings):
     assert several_solve([e(solved_at=300), e(solved_at=500), e(), e(), e()]) == "reproduced"
     assert several_solve([e(solved_at=300), e(), e(), e(), None]) == "open"
     assert several_solve([e(solved_at=300, complete=True)] + [e(complete=True)] * 4) == "not reproduced"
+
+
+def test_the_figures_leave_out_a_run_that_has_no_evaluation_yet(readings, tmp_path):
+    walked = write_run(tmp_path / "a", {10: -5.0, 20: 120.0}, 25)
+    begun = write_run(tmp_path / "b", {}, 3)
+    runs = [
+        readings.read_experiment(d, "code", "0.06", s, budget=1500) for s, d in enumerate((walked, begun))
+    ]
+    assert runs[1] is not None and runs[1].mean_evaluation is None
+    experiments = {
+        reading: {"0.06": runs if reading == "code" else [None, None]} for reading in readings.READINGS
+    }
+    assert readings.figure(tmp_path, "0.06", experiments) == tmp_path / "study_alpha0.06.png"
+    assert (tmp_path / "study_alpha0.06.png").stat().st_size > 0
+    assert readings.figure(tmp_path, "0.06", {r: {"0.06": [None, None]} for r in readings.READINGS}) is None
