@@ -10,15 +10,16 @@ import pytest
 
 from ars_dist.checkpoint import LAST_MILE, CheckpointError, pretrained_path, resolve, shipped
 from ars_dist.config import from_json, load_config
+from ars_dist.policy import theta_shape
 from rlcore.seeds import distinct_seeds
 from tests.conftest import run_cli
 
-# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the default on seed 4
-# from the zero policy (`make run ARGS="--seed 4"`), and `pretrained:LAST_MILE`,
+# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the default on seed 1
+# from the zero policy (`make run ARGS="--seed 1"`), and `pretrained:LAST_MILE`,
 # `first_default` on seed 0 and then `last_mile --seed 300` from that walker (which shipped
 # at the default's path before; its stored init names it so).
 NOT_THETA = {"iterations", "max_env_steps", "init", "directions_per_task", "fast_env", "tensorboard"}
-TRAINED_BY = {"BipedalWalker-v3": ("default", 4, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
+TRAINED_BY = {"BipedalWalker-v3": ("default", 1, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
 
 
 def test_the_shipped_policies_and_their_names():
@@ -32,10 +33,12 @@ def test_the_shipped_policies_and_their_names():
 @pytest.mark.parametrize("name", sorted(TRAINED_BY))
 def test_a_shipped_walker_is_plain_arrays_trained_by_a_bundled_config(name):
     config, seed, init = TRAINED_BY[name]
+    bundled = load_config(config, {"seed": seed})
     with np.load(pretrained_path(name), allow_pickle=False) as ck:
-        assert ck["theta"].shape == (4, 24) and ck["obs_mean"].shape == ck["obs_std"].shape == (24,)
+        assert ck["theta"].shape == theta_shape(bundled, 4, 24)
+        assert ck["obs_mean"].shape == ck["obs_std"].shape == (24,)
         stored = str(ck["config"])
-    bundled, trained_with = load_config(config, {"seed": seed}), from_json(stored)
+    trained_with = from_json(stored)
     if init is None:
         assert trained_with.init is None
     else:  # --init pretrained, as it was then
@@ -48,10 +51,10 @@ def test_a_shipped_walker_is_plain_arrays_trained_by_a_bundled_config(name):
 
 @pytest.mark.slow
 @pytest.mark.timeout(4 * 3600)  # the suite's 600 s would stop it
-def test_the_default_on_seed_4_trains_the_shipped_walker(tmp_path):
-    """The default on seed 4 with 2 workers (`make run ARGS="--seed 4"`) ends with the shipped
-    walker, bit for bit (12-17 minutes on 2 cores: `make test-all`)."""
-    args = ["--workers", "2", "--seed", "4", "--out", str(tmp_path / "run")]
+def test_the_default_on_seed_1_trains_the_shipped_walker(tmp_path):
+    """The default on seed 1 with 2 workers (`make run ARGS="--seed 1"`) ends with the shipped
+    walker, bit for bit (about 25 minutes on 2 cores: `make test-all`)."""
+    args = ["--workers", "2", "--seed", "1", "--out", str(tmp_path / "run")]
     done = run_cli("ars_dist.run", *args, timeout=4 * 3600)
     assert done.returncode == 0, done.stderr
     with np.load(tmp_path / "run" / "solved.npz") as ours, np.load(pretrained_path()) as shipped_walker:
@@ -77,7 +80,7 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert 355 < r["return_plus_charge"] < 370 and r["torque_charge"] > 20
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
     assert r["course_reached_min"] > 0.99  # at the flag
-    assert abs(r["hull_angle_mean"]) < 0.4  # it leans 0.30 rad (the default's other walkers ~0.6)
+    assert abs(r["hull_angle_mean"]) < 0.4  # it leans 0.21 rad (WZHR's walkers ~0.6)
     assert 0 < r["saturated_share"] < 0.2 and 0 < r["excess_per_step"] < 0.2  # rarely past the clip
 
 
@@ -103,7 +106,8 @@ def test_the_account_on_hardcore_shows_where_the_walker_falls(tmp_path, monkeypa
     import benchmarks.gait as gait
 
     monkeypatch.setattr(gait, "RESULTS", tmp_path)
-    assert gait.main(["pretrained", "--episodes", "2", "--env", "BipedalWalkerHardcore-v3"]) == 0
+    walker = f"pretrained:{LAST_MILE}"  # it falls on every Hardcore episode (the default's may not)
+    assert gait.main([walker, "--episodes", "2", "--env", "BipedalWalkerHardcore-v3"]) == 0
     [r] = json.loads((tmp_path / "gait_BipedalWalkerHardcore-v3.json").read_text())["results"]
     assert r["falls"] == 2 and 0 < r["course_reached"] < 0.5  # at one of the first obstacles
     assert gait.main(["pretrained", "--env", "Hopper-v5"]) == 2
@@ -113,19 +117,20 @@ def test_the_account_on_hardcore_shows_where_the_walker_falls(tmp_path, monkeypa
     ("policy_name", "env_id", "finished", "fell"),
     [
         ("pretrained", "BipedalWalker-v3", True, False),  # at the flag
-        ("pretrained", "BipedalWalkerHardcore-v3", False, True),  # at the first obstacles
+        (f"pretrained:{LAST_MILE}", "BipedalWalkerHardcore-v3", False, True),  # at the first obstacles
         ("stationary", "BipedalWalkerHardcore-v3", False, False),  # upright to the time limit
     ],
 )
 def test_a_finished_episode_is_one_at_the_end_of_the_course(policy_name, env_id, finished, fell):
-    """The normal course's walker reaches its end; on Hardcore it falls, and the study's
-    stationary policy stands upright until the time limit: neither finishes, so finished is not
-    the same as not fallen."""
+    """The normal course's walker reaches its end; on Hardcore the last-mile walker falls, and
+    the study's stationary policy stands upright until the time limit: neither finishes, so
+    finished is not the same as not fallen."""
     from ars_dist.checkpoint import load_policy
     from baselines.policies import StationaryPolicy
     from rlcore.evaluation import EpisodeRunner, EvalSummary, report
 
-    policy = load_policy(pretrained_path(), env_id)[0] if policy_name == "pretrained" else StationaryPolicy()
+    shipped_walker = policy_name.startswith("pretrained")
+    policy = load_policy(resolve(policy_name), env_id)[0] if shipped_walker else StationaryPolicy()
     runner = EpisodeRunner(env_id)
     summary = EvalSummary(tuple(runner.run_episodes(policy, [11, 12])))
     runner.close()

@@ -5,8 +5,12 @@
 # passes on a lucky draw: 4 of the 7 walkers that passed it in V1's validation missed its bar on
 # 100 other episodes; with the confirmation, 2 of the 6 that passed in V2's did. How we chose
 # every number, and what it gives over seeds 0-9: docs/calibration.md (this is its candidate
-# WZHR: WZH, the default before it, with a deadline on phase 2; WZH is WZ with half the
-# directions from phase 2).
+# WZHRB: WZHR, the default before it, with a bias in the linear policy; WZHR is WZH with a
+# deadline on phase 2, and WZH is WZ with half the directions from phase 2).
+#
+# The policy has a bias (policy_bias): a = theta[:, :24] (s - mean) / std + theta[:, 24], so a
+# gait can hold an offset (a knee that carries the body) directly; without it the policy acts 0
+# at the mean of every state the run has seen.
 #
 # Phase 0 learns to walk on a per-step clipped reward ([-1, 1]: a fall costs -1, not -100, so
 # falling is not worse than standing still, the trap the raw reward sets), h 32, b 16,
@@ -29,6 +33,7 @@
 # restarts (deterministically, with new draws) from zero, at most 3 times: under WZH the seeds
 # whose phase 1 was slow to reach 280 were the ones that failed, and over seeds 0-9 the new
 # attempts solved two of the three seeds that restart.
+policy_bias: true
 num_directions: 32
 top_directions: 16
 step_size: 0.04
