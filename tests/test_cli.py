@@ -81,7 +81,8 @@ def test_evaluate_scores_a_run_on_the_pool(full_run, tmp_path, ray_address):
 
 def test_evaluate_scores_the_walker_on_the_hardcore_course(ray_address):
     hardcore = ["--env", "BipedalWalkerHardcore-v3", "--address", ray_address]
-    done = run_cli("ars_dist.evaluate", "pretrained", *hardcore, "--episodes", "2", "--workers", "2")
+    walker = "pretrained:BipedalWalker-v3_last_mile"  # it falls on every Hardcore episode
+    done = run_cli("ars_dist.evaluate", walker, *hardcore, "--episodes", "2", "--workers", "2")
     assert done.returncode == 0, done.stderr
     # The normal course's walker meets the first obstacle and falls (it scores ~-86 there).
     assert "2 episodes, mean -" in done.stdout and "falls 100%" in done.stdout, done.stdout
@@ -189,7 +190,7 @@ def test_evaluate_bad_input(full_run, tmp_path, target, extra, message):
 def test_init_zero_starts_from_the_zero_policy_where_the_config_names_a_checkpoint(tmp_path, tiny_config):
     from ars_dist import run
 
-    config = str(tiny_config(init="pretrained"))
+    config = str(tiny_config(init="pretrained", policy_bias=True))  # the shipped walker's shape
     named, _, _ = run.prepare(run.parser().parse_args(["--config", config, "--out", str(tmp_path / "a")]))
     assert named.init == "pretrained"
     args = run.parser().parse_args(["--config", config, "--init", "zero", "--out", str(tmp_path / "b")])

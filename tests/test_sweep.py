@@ -169,7 +169,7 @@ def test_a_grid_over_checkpoint_paths_names_flat_run_dirs_and_refuses_two_equal_
     from ars_dist.sweep import parser, plan
 
     config = tmp_path / "tiny.yaml"
-    config.write_text(yaml.safe_dump(TINY))
+    config.write_text(yaml.safe_dump({**TINY, "policy_bias": True}))  # the shipped walker's shape
     flags = ["--config", str(config), "--out", str(tmp_path / "sweep"), "--grid"]
     [trial] = plan(parser().parse_args([*flags, "init=pretrained"]))
     assert trial.name == "tiny,init=pretrained__seed0" and trial.values["init"] == str(pretrained_path())
