@@ -208,8 +208,20 @@ def initial_state(cfg: ARSConfig, n_act: int, n_obs: int) -> TrainState:
     path = resolve(cfg.init)
     source, _ = load(path)
     if source.theta.shape != shape:
-        raise CheckpointError(f"init: {path} holds theta {source.theta.shape}; {cfg.env_id} needs {shape}")
+        raise CheckpointError(
+            f"init: {path} holds theta {source.theta.shape}; {cfg.env_id} needs {shape}"
+            + _bias_hint(source.theta.shape, shape)
+        )
     return TrainState(source.theta.copy(), source.obs)
+
+
+def _bias_hint(found: tuple[int, ...], needed: tuple[int, int]) -> str:
+    """What to set when two thetas differ by the bias column alone (``policy_bias``)."""
+    if found == (needed[0], needed[1] + 1):
+        return " (its last column is a bias: set policy_bias: true)"
+    if found == (needed[0], needed[1] - 1):
+        return " (it has no bias column: set policy_bias: false)"
+    return ""
 
 
 def load_policy(path: Path, env_id: str | None = None) -> tuple[LinearPolicy, str, float]:

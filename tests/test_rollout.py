@@ -267,9 +267,18 @@ def test_a_policy_bias_is_thetas_last_column_kept_through_training_checkpoints_a
     trainer.restart_if_due()  # phase 1 has not begun within 1 env step: back to the zero policy
     assert trainer.state.restarts == 1 and np.array_equal(trainer.state.theta, np.zeros((4, 25)))
     # A theta without the bias column is no init for a config with one, nor the other way round.
+    # The error names the key to set.
     plain = from_mapping({"init": str(tmp_path / "checkpoint.npz")})
-    with pytest.raises(CheckpointError, match=r"holds theta \(4, 25\); BipedalWalker-v3 needs \(4, 24\)"):
+    with pytest.raises(
+        CheckpointError, match=r"needs \(4, 24\) \(its last column is a bias: set policy_bias: true\)$"
+    ):
         checkpoint.initial_state(plain, 4, 24)
+    checkpoint.save(tmp_path / "plain.npz", TrainState(np.zeros((4, 24)), RunningStat.empty(24)), plain)
+    biased = from_mapping({"init": str(tmp_path / "plain.npz"), "policy_bias": True})
+    with pytest.raises(
+        CheckpointError, match=r"needs \(4, 25\) \(it has no bias column: set policy_bias: false\)$"
+    ):
+        checkpoint.initial_state(biased, 4, 24)
 
 
 def _act(theta: np.ndarray, mean: np.ndarray, std: np.ndarray, s: np.ndarray) -> np.ndarray:
