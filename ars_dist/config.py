@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 from ars_dist.update import FITNESS_CHOICES, WINSOR_K
 from rlcore.config import ConfigError, ConfigKind, check_type, option, require
-from rlcore.envs import HULL_ANGLES, MIRRORS, hull_angle, mirror, reward_threshold
+from rlcore.envs import HULL_ANGLES, MIRRORS, hull_angle, is_bipedal_walker, mirror, reward_threshold
 
 if TYPE_CHECKING:
     from rlcore.evaluation import EvalSummary
@@ -50,6 +50,7 @@ PHASE_KEYS = (
     "rollouts_per_direction",
     "replay_falls",
     "action_noise",
+    "terrain_roughness",
 )
 
 
@@ -170,6 +171,13 @@ class ARSConfig:
         "training only: std of a Gaussian push added to every action of a training episode (then "
         "clipped to the action bounds), drawn from the episode's env seed, so theta + v delta and "
         "theta - v delta meet the same pushes; 0: none",
+    )
+    terrain_roughness: float = option(
+        1.0,
+        "training only (BipedalWalker, fast_env): the grass of the training episodes' terrains is "
+        "this many times as rough as gymnasium's (its random slope steps scaled), so falls, rare on "
+        "the real course, come often enough for a step to see them; evaluation and checks run the "
+        "real course; 1: gymnasium's terrain",
     )
     eval_every: int = option(10, "cheap evaluation of the current policy every N iterations (0: never)")
     eval_episodes: int = option(10, "episodes of the cheap evaluation (unmodified reward)")
@@ -460,6 +468,12 @@ def _check_values(cfg: ARSConfig) -> None:
     )
     require(cfg.action_cost >= 0, f"action_cost: must be >= 0, got {cfg.action_cost}")
     require(cfg.action_noise >= 0, f"action_noise: must be >= 0, got {cfg.action_noise}")
+    require(cfg.terrain_roughness > 0, f"terrain_roughness: must be > 0, got {cfg.terrain_roughness}")
+    require(
+        cfg.terrain_roughness == 1 or (cfg.fast_env and is_bipedal_walker(cfg.env_id)),
+        f"terrain_roughness: needs fast_env and a BipedalWalker env, got fast_env={cfg.fast_env} "
+        f"and {cfg.env_id}",
+    )
     require(cfg.hull_angle_cost >= 0, f"hull_angle_cost: must be >= 0, got {cfg.hull_angle_cost}")
     require(
         cfg.hull_angle_cost == 0 or hull_angle(cfg.env_id) is not None,

@@ -257,6 +257,7 @@ class Trainer:
             cfg.rollouts_per_direction,
             cfg.action_noise,
             deltas,
+            cfg.terrain_roughness,
         )
         tasks = [(k, int(d), int(e)) for k, (d, e) in enumerate(zip(direction_seeds, env_seeds, strict=True))]
         started = time.perf_counter()

@@ -18,7 +18,7 @@ from ars_dist.normalizer import RunningStat
 from ars_dist.policy import LinearPolicy, NoisyPolicy
 from rlcore.envs import Mirror, Policy, hull_angle, rollout
 from rlcore.evaluation import EpisodeResult, EpisodeRunner
-from rlcore.fastwalker import make_fast_walker
+from rlcore.fastwalker import FastBipedalWalker, make_fast_walker
 from rlcore.seeds import REPEAT, seeds
 
 
@@ -101,6 +101,8 @@ class DirectionParams:
         action_noise: std of the pushes added to every action (0: none).
         deltas: (h, n_act, n_obs) the iteration's unit directions, when the coordinator made
             them (orthogonal_directions); None: each task's from its direction seed.
+        terrain_roughness: the training terrains' grass, times gymnasium's roughness (1: the
+            real course; otherwise on the fast env, :class:`rlcore.fastwalker.FastBipedalWalker`).
     """
 
     theta: np.ndarray
@@ -115,6 +117,7 @@ class DirectionParams:
     rollouts: int = 1
     action_noise: float = 0.0
     deltas: np.ndarray | None = None
+    terrain_roughness: float = 1.0
 
 
 def _mean(values: list[float]) -> float:
@@ -157,6 +160,10 @@ class DirectionRunner(EpisodeRunner):
         """Runs the +/- rollouts of each (index, direction seed, env seed) task."""
         results = []
         env = self.training_env(params.fast_env)
+        if isinstance(env.unwrapped, FastBipedalWalker):
+            env.unwrapped.roughness = params.terrain_roughness
+        elif params.terrain_roughness != 1:
+            raise ValueError(f"terrain_roughness needs the fast BipedalWalker, not {self._env_id}")
         max_steps = min(params.max_steps or self.info.max_episode_steps, self.info.max_episode_steps)
         for index, direction_seed, env_seed in tasks:
             if params.deltas is None:

@@ -202,6 +202,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _shaping(cfg: ARSConfig) -> str:
     noise = f", action_noise={cfg.action_noise}" if cfg.action_noise else ""
+    noise += f", terrain_roughness={cfg.terrain_roughness}" if cfg.terrain_roughness != 1 else ""
     if not cfg.shaped:
         return "none" + noise
     return (

@@ -51,6 +51,8 @@ _BIPEDAL = Mirror((2, 3, 0, 1), (0, 1, 2, 3, 9, 10, 11, 12, 13, 4, 5, 6, 7, 8, *
 MIRRORS = {"BipedalWalker-v3": _BIPEDAL, "BipedalWalkerHardcore-v3": _BIPEDAL}
 
 
+BIPEDAL_WALKER = "gymnasium.envs.box2d.bipedal_walker:BipedalWalker"  # gymnasium's entry point
+
 # The observation that is the hull's angle (radians, upright 0), which a posture cost in
 # training charges: BipedalWalker's reward counts the angle only by its change over a step (a
 # potential), so a gait that walks leaning far over pays nothing for it.
@@ -123,6 +125,14 @@ def describe_env(env_id: str) -> EnvInfo:
         return env_info(env)
     finally:
         env.close()
+
+
+def is_bipedal_walker(env_id: str) -> bool:
+    """Whether env_id is registered with gymnasium's BipedalWalker class as its entry point."""
+    try:
+        return gym.spec(env_id).entry_point == BIPEDAL_WALKER
+    except gym.error.Error:
+        return False
 
 
 def reward_threshold(env_id: str) -> float:

@@ -1,9 +1,10 @@
 """A faster BipedalWalker whose every float is gymnasium 1.4.0's own, bit for bit.
 
 ``FastBipedalWalker`` subclasses gymnasium's ``BipedalWalker`` and overrides only ``step`` (and
-``reset``, to clear one cache). Terrain, bodies, contact listener, reset and rendering are
-gymnasium's code. Box2D's physics step and the 10 lidar ray casts are Box2D's own calls in the
-same order with the same float32 arguments; what changed is the Python around them:
+``reset``, to clear one cache, and ``_generate_terrain``, for the option below). Terrain, bodies,
+contact listener, reset and rendering are gymnasium's code. Box2D's physics step and the 10 lidar
+ray casts are Box2D's own calls in the same order with the same float32 arguments; what changed is
+the Python around them:
 
 * The per-motor ``np.clip(np.abs(a), 0, 1)`` and ``np.sign(a)`` on numpy scalars (about 3 us
   each) become ``min(abs(x), 1.0)`` and comparisons on ``action.tolist()``. Exact: ``tolist`` gives
@@ -29,6 +30,10 @@ same order with the same float32 arguments; what changed is the Python around th
   constants are precomputed with gymnasium's own expressions, so every float64 intermediate is the
   same; the observation is still a list of Python floats turned into ``np.array(state, float32)``.
 
+A training-only option, ``roughness`` (1.0: gymnasium's terrain), scales the grass's random
+slope steps when reset generates the terrain (:class:`_ScaledUniform`); at 1.0 the terrain is
+gymnasium's own, bit for bit.
+
 Anything unusual takes gymnasium's own ``step``: a render mode (rendering reads ``self.lidar``), an
 action that is not a plain 1-D ndarray of 4 native float32 or float64 values (reset's int64 zeros,
 lists), or an action holding a NaN. Both steps read and write the same env state, so they mix.
@@ -40,12 +45,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
 import numpy as np
 from Box2D import _Box2D, b2
 from gymnasium.envs.box2d import bipedal_walker as bw
+
+from rlcore.envs import is_bipedal_walker
 
 # The C functions behind pybox2d's properties: the same Box2D calls, minus the property layer.
 _WORLD_STEP = _Box2D.b2World_Step
@@ -78,7 +85,6 @@ _FAST_DTYPES = (np.dtype(np.float32), np.dtype(np.float64))
 _SHAPE = (4,)
 
 ENTRY_POINT = "rlcore.fastwalker:FastBipedalWalker"
-_GYM_ENTRY_POINT = "gymnasium.envs.box2d.bipedal_walker:BipedalWalker"
 
 
 class _LidarCallback(b2.rayCastCallback):
@@ -105,12 +111,47 @@ def _speed(x: float, top: float) -> float:
     return top if x > 0 else -top if x < 0 else 0.0
 
 
+class _ScaledUniform:
+    """An env's generator whose ``uniform`` draws come out times k, every other call its own.
+
+    While BipedalWalker generates its terrain, its one ``uniform`` draw is the grass's slope step
+    (``velocity += uniform(-1, 1) / SCALE`` for each grass cell past the start pad; stumps, stairs
+    and pits draw ``integers`` and ``random``), so k scales how rough the grass is and leaves the
+    number and order of draws, and so everything drawn after the terrain, as they were.
+    """
+
+    def __init__(self, rng: np.random.Generator, k: float):
+        self.rng, self.k = rng, k
+
+    def uniform(self, low: float, high: float) -> float:
+        return self.k * float(self.rng.uniform(low, high))
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.rng, name)
+
+
 class FastBipedalWalker(bw.BipedalWalker):
-    """gymnasium's BipedalWalker with a faster ``step`` that returns the very same floats."""
+    """gymnasium's BipedalWalker with a faster ``step`` that returns the very same floats.
+
+    Attributes:
+        roughness: training only: how rough the grass of the next reset's terrain is, times
+            gymnasium's (1.0: gymnasium's terrain, bit for bit).
+    """
 
     def __init__(self, render_mode: str | None = None, hardcore: bool = False) -> None:
         super().__init__(render_mode=render_mode, hardcore=hardcore)
         self._lidar_callback = _LidarCallback()
+        self.roughness = 1.0
+
+    def _generate_terrain(self, hardcore: bool) -> None:
+        if self.roughness == 1.0:
+            return super()._generate_terrain(hardcore)
+        rng = self.np_random
+        self._np_random = cast(Any, _ScaledUniform(rng, self.roughness))
+        try:
+            super()._generate_terrain(hardcore)
+        finally:
+            self._np_random = rng
 
     def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
         # Box2D reuses the memory of the fixtures reset destroys: forget what was cached of them.
@@ -214,6 +255,6 @@ def make_fast_walker(env_id: str, render_mode: str | None = None) -> gym.Env:
         ValueError: if env_id is not a gymnasium BipedalWalker.
     """
     spec = gym.spec(env_id)
-    if spec.entry_point != _GYM_ENTRY_POINT:
+    if not is_bipedal_walker(env_id):
         raise ValueError(f"{env_id!r} is not gymnasium's BipedalWalker (entry point {spec.entry_point!r})")
     return gym.make(dataclasses.replace(spec, entry_point=ENTRY_POINT), render_mode=render_mode)

@@ -27,8 +27,8 @@ TINY = {
 
 # TINY with training-only shaping, so the shaped path is inside every bit-identity check.
 TINY_SHAPED = {**TINY, "reward_clip": 1.0, "fall_penalty": -10.0, "action_cost": 0.01}
-# TINY_SHAPED with 2 rollouts per direction, pushes on the actions and orthogonal directions (sent
-# to the workers) from its third iteration: train_tiny's config.
+# TINY_SHAPED with 2 rollouts per direction, pushes on the actions, orthogonal directions (sent
+# to the workers) and a rougher training terrain from its third iteration: train_tiny's config.
 TINY_REFERENCE = {
     **TINY_SHAPED,
     "phases": [
@@ -37,6 +37,7 @@ TINY_REFERENCE = {
             "rollouts_per_direction": 2,
             "action_noise": 0.05,
             "orthogonal_directions": True,
+            "terrain_roughness": 1.5,
         }
     ],
 }

@@ -66,6 +66,15 @@ def test_a_file_sets_a_subset_and_flags_override(tmp_path):
             "orthogonal_directions: not with mirror",
         ),
         ({"phases": [{"from_iteration": 2, "action_noise": -0.1}]}, "action_noise: must be >= 0"),
+        ({"phases": [{"from_iteration": 2, "terrain_roughness": 0}]}, "terrain_roughness: must be > 0"),
+        (
+            {"fast_env": False, "phases": [{"from_iteration": 2, "terrain_roughness": 1.5}]},
+            "terrain_roughness: needs fast_env and a BipedalWalker env, got fast_env=False",
+        ),
+        (
+            {"env_id": "MountainCarContinuous-v0", "terrain_roughness": 1.5},
+            "terrain_roughness: needs fast_env and a BipedalWalker env, got fast_env=True and Mountain",
+        ),
         ({"mirror": True, "policy_bias": True}, "policy_bias: not with mirror"),
         (
             {"env_id": "Hopper-v5", "phases": [{"when_eval_above": 5, "hull_angle_cost": 0.5}]},

@@ -18,6 +18,7 @@ from typing import Any, NamedTuple
 import gymnasium as gym
 import numpy as np
 import pytest
+from gymnasium.envs.box2d import bipedal_walker as bw
 from gymnasium.envs.box2d.bipedal_walker import BipedalWalker
 
 from rlcore import fastwalker
@@ -339,3 +340,26 @@ def test_training_on_the_fast_env_is_bit_identical_to_gymnasiums():
     np.testing.assert_array_equal(states[0].theta, states[1].theta)
     np.testing.assert_array_equal(states[0].obs.m2, states[1].obs.m2)
     assert states[0].env_steps == states[1].env_steps
+
+
+def test_roughness_scales_the_grass_and_keeps_every_other_draw() -> None:
+    """terrain_roughness's env side: k times the grass's slope steps, the start pad, the clouds
+    and the initial push (every draw after the terrain) as gymnasium's, and 1.0 gymnasium's."""
+    reference, fast = gym.make(IDS[False]), make_fast_walker(IDS[False])
+    walker, pad = fast.unwrapped, bw.TERRAIN_STARTPAD
+    assert walker.roughness == 1.0
+    for k in (2.0, 1.0):
+        walker.roughness = k
+        (obs, _), (obs_ref, _) = fast.reset(seed=5), reference.reset(seed=5)
+        y, y_ref = np.array(walker.terrain_y), np.array(reference.unwrapped.terrain_y)
+        if k == 1.0:
+            assert np.array_equal(y, y_ref)
+        else:
+            assert np.array_equal(y[: pad + 1], y_ref[: pad + 1]) and not np.array_equal(y, y_ref)
+            assert 1.5 < np.std(np.diff(y[pad:])) / np.std(np.diff(y_ref[pad:])) < 2.5
+        assert walker.cloud_poly == reference.unwrapped.cloud_poly
+        assert np.array_equal(obs, obs_ref)  # the same push, on the same flat start pad
+    hardcore = make_fast_walker(IDS[True])
+    hardcore.unwrapped.roughness = 2.0
+    hardcore.reset(seed=5)  # stumps, stairs and pits draw integers: the scaled generator passes them on
+    assert len(hardcore.unwrapped.terrain_y) == bw.TERRAIN_LENGTH

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -113,6 +115,22 @@ def test_several_rollouts_per_direction_average_episodes_on_seeds_derived_from_i
         assert res.obs_stat.count == res.steps == steps
         assert res.falls == falls > 0  # this random policy falls: every fallen episode is counted
     assert len({ep.reward for ep in episodes}) == 3  # three different episodes
+
+
+def test_terrain_roughness_trains_on_rougher_grass_and_evaluates_on_the_real_course():
+    runner = DirectionRunner("BipedalWalker-v3")
+    theta, zero, one = np.random.default_rng(3).normal(scale=0.3, size=(4, 24)), np.zeros(24), np.ones(24)
+    real = DirectionParams(theta, zero, one, 0.1, False, 300, fast_env=True)
+    rough = DirectionParams(theta, zero, one, 0.1, False, 300, fast_env=True, terrain_roughness=3.0)
+    [before] = runner.run_directions(real, [(0, 7, 8)])
+    [on_rough] = runner.run_directions(rough, [(0, 7, 8)])
+    assert (on_rough.r_plus, on_rough.r_minus) != (before.r_plus, before.r_minus)
+    assert runner.run_directions(rough, [(0, 7, 8)]) == [on_rough]  # a pure function of the seeds
+    assert runner.run_directions(real, [(0, 7, 8)]) == [before]  # the next real-course task is real
+    policy = LinearPolicy(theta, zero, one, -one[:4], one[:4])
+    assert runner.run_episodes(policy, [8]) == DirectionRunner("BipedalWalker-v3").run_episodes(policy, [8])
+    with pytest.raises(ValueError, match="terrain_roughness needs the fast BipedalWalker"):
+        runner.run_directions(dataclasses.replace(rough, fast_env=False), [(0, 7, 8)])
 
 
 def test_action_noise_pushes_both_sides_of_a_direction_alike_from_the_episode_seed():
