@@ -1,6 +1,7 @@
 """Where a BipedalWalker-v3 policy's return goes: progress, the env's torque charge, time and falls.
 
     python benchmarks/gait.py [SOURCE ...] [--episodes 20] [--seed 0] [--env BipedalWalkerHardcore-v3]
+                              [--terrain-roughness K]
 
 SOURCE is a checkpoint (.npz), a run dir (its answer) or ``pretrained`` (the default). Each
 policy runs the same fresh episodes (``distinct_seeds(--seed)``, gymnasium's own class and
@@ -17,8 +18,11 @@ course the episodes ended (0: the start, 1: the flag), and the hull's lean: its 
 training (the env's own reward charges the angle only by its change), and the saturation: the
 share of joint-steps whose pre-clip action lies beyond [-1, 1] and the excess per step (the sum
 over joints of |a| - 1 where it does), which the torque charge does not see. ``--env
-BipedalWalkerHardcore-v3`` runs the same account on the Hardcore course (2000 steps). Writes
-``benchmarks/results/gait.json`` (``gait_{ENV}.json`` for another env).
+BipedalWalkerHardcore-v3`` runs the same account on the Hardcore course (2000 steps), and
+``--terrain-roughness K`` on grass K times as rough as gymnasium's (the training-only
+``terrain_roughness``: how often a walker falls on the terrains it would train on). Writes
+``benchmarks/results/gait.json`` (``gait_{ENV}.json`` for another env, ``..._roughness{K}`` for
+a rougher grass).
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from ars_dist.policy import LinearPolicy, dot
 from rlcore.cli import OneLineParser, fail, positive_int
 from rlcore.config import ConfigError
 from rlcore.envs import make_env, rollout
+from rlcore.fastwalker import make_fast_walker
 from rlcore.seeds import distinct_seeds
 
 RESULTS = Path(__file__).parent / "results"
@@ -84,11 +89,20 @@ def course_share(env) -> float:
     return (env.unwrapped.hull.position.x - start) / (end - start)
 
 
-def gait(source: str, episode_seeds: np.ndarray, env_id: str = ENV_ID) -> dict[str, float | str]:
-    """Mean return, steps, torque charge and their sum over the episodes; falls, time-outs, course."""
+def gait(
+    source: str, episode_seeds: np.ndarray, env_id: str = ENV_ID, roughness: float = 1.0
+) -> dict[str, float | str]:
+    """Mean return, steps, torque charge and their sum over the episodes; falls, time-outs, course.
+
+    roughness: 1.0 runs gymnasium's own class; otherwise rlcore.fastwalker's with that grass.
+    """
     policy = Saturation(load_policy(source))
     n_act = len(policy.policy.bias)
-    env = make_env(env_id)
+    if roughness == 1.0:
+        env = make_env(env_id)
+    else:
+        env = make_fast_walker(env_id)
+        env.unwrapped.roughness = roughness
     limit = env.spec.max_episode_steps if env.spec and env.spec.max_episode_steps else 1600
     rows = []
     for seed in episode_seeds:
@@ -127,14 +141,19 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--episodes", type=positive_int, default=20, metavar="N", help="episodes (default 20)")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the episode seeds (default 0)")
     p.add_argument("--env", default=ENV_ID, help=f"a BipedalWalker env id (default {ENV_ID})")
+    p.add_argument(
+        "--terrain-roughness", type=float, default=1.0, metavar="K", help="grass K times as rough (default 1)"
+    )
     args = p.parse_args(argv)
+    if not args.terrain_roughness > 0:
+        return fail(f"--terrain-roughness: must be > 0, got {args.terrain_roughness}")
     if not args.env.startswith("BipedalWalker"):
         return fail(f"--env: the account is BipedalWalker's, got {args.env}")
     if args.seed < 0:
         return fail(f"--seed: must be >= 0, got {args.seed}")
     episode_seeds = distinct_seeds(args.seed, args.episodes)
     try:
-        results = [gait(source, episode_seeds, args.env) for source in args.sources]
+        results = [gait(source, episode_seeds, args.env, args.terrain_roughness) for source in args.sources]
     except ConfigError as exc:
         return fail(str(exc))
     header = ("return", "steps", "torque", "/step", "sum")
@@ -149,8 +168,11 @@ def main(argv: list[str] | None = None) -> int:
         )
     RESULTS.mkdir(exist_ok=True)
     record = {"env_id": args.env, "episodes": args.episodes, "seed": args.seed, "results": results}
-    name = "gait.json" if args.env == ENV_ID else f"gait_{args.env}.json"
-    (RESULTS / name).write_text(json.dumps(record, indent=1) + "\n")
+    name = "gait" if args.env == ENV_ID else f"gait_{args.env}"
+    if args.terrain_roughness != 1.0:
+        record["terrain_roughness"] = args.terrain_roughness
+        name += f"_roughness{args.terrain_roughness:g}"
+    (RESULTS / f"{name}.json").write_text(json.dumps(record, indent=1) + "\n")
     return 0
 
 

@@ -113,6 +113,18 @@ def test_the_account_on_hardcore_shows_where_the_walker_falls(tmp_path, monkeypa
     assert gait.main(["pretrained", "--env", "Hopper-v5"]) == 2
 
 
+def test_the_account_on_a_rougher_grass(tmp_path, monkeypatch):
+    import benchmarks.gait as gait
+
+    monkeypatch.setattr(gait, "RESULTS", tmp_path)
+    assert gait.main(["pretrained", "--episodes", "2", "--seed", "5", "--terrain-roughness", "3"]) == 0
+    record = json.loads((tmp_path / "gait_roughness3.json").read_text())
+    assert record["terrain_roughness"] == 3
+    [real] = [gait.gait("pretrained", distinct_seeds(5, 2))]
+    assert record["results"][0]["return"] != real["return"]  # other terrains, from the same seeds
+    assert gait.main(["pretrained", "--terrain-roughness", "0"]) == 2
+
+
 @pytest.mark.parametrize(
     ("policy_name", "env_id", "finished", "fell"),
     [

@@ -1,9 +1,13 @@
 # WZHRBT: WZHRB (the ninth default) with a rougher grass in the training episodes of the last
 # mile (terrain_roughness 1.5 from an evaluation of 280 on; evaluations and checks run the real
 # course). On the real course the walkers that miss the bar fall in 3-10% of episodes, too rarely
-# for a step of 16 directions to see; on grass 1.5 times as rough, two of them fell in 14% and 31%
-# of 100 episodes (0% and 9% on the real course), so a step meets several falls an iteration.
-# The roughness was set before any run, from those fall rates alone.
+# for a step of 16 directions to see. On grass 1.5 times as rough, WZHRB's seed-7 walker (4-10%
+# falls in its checks) fell in 31 of 100 episodes and its seed-1 answer (0 of 100 fresh episodes
+# on the real course) in 28 (`python benchmarks/gait.py
+# benchmarks/carry/runs/time_to_solve/WZHRB/runs/WZHRB__seed7/best.npz
+# benchmarks/carry/runs/time_to_solve/WZHRB/runs/WZHRB__seed1/solved.npz --episodes 100
+# --terrain-roughness 1.5`), so a step meets several falls an iteration. The roughness was set
+# before any run, from those fall rates alone.
 tensorboard: false
 policy_bias: true
 num_directions: 32
