@@ -5,8 +5,9 @@
 # passes on a lucky draw: 4 of the 7 walkers that passed it in V1's validation missed its bar on
 # 100 other episodes; with the confirmation, 2 of the 6 that passed in V2's did. How we chose
 # every number, and what it gives over seeds 0-9: docs/calibration.md (this is its candidate
-# WZHRB: WZHR, the default before it, with a bias in the linear policy; WZHR is WZH with a
-# deadline on phase 2, and WZH is WZ with half the directions from phase 2).
+# WZHRBT: WZHRB, the default before it, with a rougher grass in phase 2's training episodes;
+# WZHRB is WZHR with a bias in the linear policy, WZHR is WZH with a deadline on phase 2, and
+# WZH is WZ with half the directions from phase 2).
 #
 # The policy has a bias (policy_bias): a = theta[:, :24] (s - mean) / std + theta[:, 24], so a
 # gait can hold an offset (a knee that carries the body) directly; without it the policy acts 0
@@ -25,7 +26,11 @@
 # still trips in 5-10% of episodes is hard to repair later. There the update weighs the returns
 # winsorized at 3 robust stds below the iteration's median: a perturbation that falls on one
 # terrain counts as a bad episode, not as the -100 that would take over the step or, through
-# sigma, shrink it (benchmarks/direction_signal.py measures both). From 310, phase 3 puts a fall
+# sigma, shrink it (benchmarks/direction_signal.py measures both). Its training episodes run on
+# grass 1.5 times as rough (terrain_roughness: the random slope steps of the terrain scaled;
+# evaluations and checks run the real course): the walkers that miss the bar fall in 3-10% of
+# real episodes, too rarely for a step of 16 directions to see, and in about 30% on the rougher
+# grass (benchmarks/gait.py --terrain-roughness 1.5). From 310, phase 3 puts a fall
 # at -10 (from V2; winsorized, a fall weighs as the floor whatever it costs, so it changes
 # little): a walker that reaches the flag scores ~364 less the env's torque charge
 # (benchmarks/gait.py shows the account), and the last points are torque.
@@ -60,5 +65,6 @@ phases:
     fitness: winsorized
     num_directions: 16
     top_directions: 8
+    terrain_roughness: 1.5
   - when_eval_above: 310
     fall_penalty: -10.0

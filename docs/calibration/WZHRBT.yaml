@@ -7,7 +7,9 @@
 # benchmarks/carry/runs/time_to_solve/WZHRB/runs/WZHRB__seed7/best.npz
 # benchmarks/carry/runs/time_to_solve/WZHRB/runs/WZHRB__seed1/solved.npz --episodes 100
 # --terrain-roughness 1.5`), so a step meets several falls an iteration. The roughness was set
-# before any run, from those fall rates alone.
+# before any run, from those fall rates alone. Over seeds 0-9 it solved 8 (WZHRB 8), the median
+# seed at 9.27 M env steps (WZHRB 11.85 M), and seven of its answers held on fresh episodes
+# (WZHRB six): the tenth default.
 tensorboard: false
 policy_bias: true
 num_directions: 32
