@@ -22,7 +22,8 @@ BipedalWalkerHardcore-v3`` runs the same account on the Hardcore course (2000 st
 ``--terrain-roughness K`` on grass K times as rough as gymnasium's (the training-only
 ``terrain_roughness``: how often a walker falls on the terrains it would train on). Writes
 ``benchmarks/results/gait.json`` (``gait_{ENV}.json`` for another env, ``..._roughness{K}`` for
-a rougher grass).
+a rougher grass), or ``--json FILE``: the committed files hold the shipped walker's account, so
+a probe of other policies goes to a file of its own.
 """
 
 from __future__ import annotations
@@ -144,6 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--terrain-roughness", type=float, default=1.0, metavar="K", help="grass K times as rough (default 1)"
     )
+    p.add_argument("--json", type=Path, metavar="FILE", help="where the account goes (default: see above)")
     args = p.parse_args(argv)
     if not args.terrain_roughness > 0:
         return fail(f"--terrain-roughness: must be > 0, got {args.terrain_roughness}")
@@ -166,13 +168,14 @@ def main(argv: list[str] | None = None) -> int:
             f"{r['time_outs']:8d} {r['course_reached']:6.2f} {r['hull_angle_mean']:6.3f} "
             f"{r['saturated_share']:6.3f} {r['excess_per_step']:6.3f}"
         )
-    RESULTS.mkdir(exist_ok=True)
     record = {"env_id": args.env, "episodes": args.episodes, "seed": args.seed, "results": results}
     name = "gait" if args.env == ENV_ID else f"gait_{args.env}"
     if args.terrain_roughness != 1.0:
         record["terrain_roughness"] = args.terrain_roughness
         name += f"_roughness{args.terrain_roughness:g}"
-    (RESULTS / f"{name}.json").write_text(json.dumps(record, indent=1) + "\n")
+    path = args.json or RESULTS / f"{name}.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(record, indent=1) + "\n")
     return 0
 
 

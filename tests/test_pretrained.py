@@ -82,6 +82,11 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert r["course_reached_min"] > 0.99  # at the flag
     assert abs(r["hull_angle_mean"]) < 0.6  # it leans 0.48 rad (WZHR's walkers ~0.6)
     assert 0 < r["saturated_share"] < 0.2 and 0 < r["excess_per_step"] < 0.2  # rarely past the clip
+    # --json sends a probe elsewhere, leaving the committed account alone
+    probe = tmp_path / "probe" / "gait.json"
+    assert gait.main(["pretrained", "--episodes", "1", "--seed", "5", "--json", str(probe)]) == 0
+    assert json.loads(probe.read_text())["episodes"] == 1
+    assert json.loads((tmp_path / "gait.json").read_text())["episodes"] == 3
 
 
 def test_the_spread_of_checks_of_a_walker_that_never_fails_is_small():
