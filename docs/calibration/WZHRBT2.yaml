@@ -4,7 +4,7 @@
 # times as rough their best walkers fall in 46-66% of episodes (`python benchmarks/gait.py
 # benchmarks/carry/runs/time_to_solve/WZHRBT/runs/WZHRBT__seed5/best.npz
 # benchmarks/carry/runs/time_to_solve/WZHRBT/runs/WZHRBT__seed7/best.npz --episodes 50 --terrain-roughness 2.0`).
-# A screen on those two seeds, forked at their phase 2 (docs/calibration.md).
+# A screen on those two seeds, forked at their phase 2: neither solved (docs/calibration.md).
 tensorboard: false
 policy_bias: true
 num_directions: 32

@@ -1,7 +1,7 @@
 # WZHRBTA: WZHRBT (the tenth default) with a larger step in the last mile (alpha 0.03, not 0.02).
 # WZHRBT's seed-5 walker climbs steadily, 283 -> 307 over 8.3 M env steps of phase 2 with no falls
 # in its evaluations, and runs out of budget: a steady direction is one a larger step follows
-# faster. A screen on seeds 5 and 7, forked at their phase 2 (docs/calibration.md).
+# faster. A screen on seeds 5 and 7, forked at their phase 2: neither solved (docs/calibration.md).
 tensorboard: false
 policy_bias: true
 num_directions: 32
