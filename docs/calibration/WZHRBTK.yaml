@@ -1,10 +1,12 @@
 # WZHRBTK: WZHRBT (the tenth default) with the env's torque charge doubled in the last mile's
 # training (action_cost 0.028, the env's own 0.028 per unit of |torque| again, from phase 2 on;
 # evaluations and checks are on the unmodified reward). A walker that reaches the flag scores
-# ~362 less its torque charge: WZHRBT's seed-5 walker reaches it without falling and spends 52.4
-# (1,436 steps), where the solved seeds 3, 8 and 9 spend 47-48 (`python benchmarks/gait.py
+# ~362 less its torque charge: WZHRBT's seed-5 walker reaches it in 19 of 20 episodes and spends
+# 52.4 (1,436 steps), where the solved seeds 3, 8 and 9 spend 47-48 (`python benchmarks/gait.py
 # RUN/best.npz ... --episodes 20`). The dose is the K028 probe's (the last-mile probes of the
-# torque account), not tuned. Screened as forks of WZHRBT's phase2.npz.
+# torque account), not tuned. As forks of WZHRBT's phase2.npz (its runs from zero: it changes
+# nothing before phase 2) it solved 10 of seeds 0-9, the median seed at 8.97 M env steps
+# (WZHRBT: 8, 9.27 M), and 10 of seeds 210-219 (9.52 M; WZHRBT 10, 9.79 M).
 tensorboard: false
 policy_bias: true
 num_directions: 32
