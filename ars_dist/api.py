@@ -22,7 +22,7 @@ from rlcore.seeds import distinct_seeds
 def load_policy(source: str | Path = "pretrained") -> LinearPolicy:
     """The policy of a checkpoint (.npz), of a run dir (its answer) or a shipped one.
 
-    ``"pretrained"`` is the walker the default trains on seed 0; ``"pretrained:NAME"`` another
+    ``"pretrained"`` is the walker the default trains on seed 1; ``"pretrained:NAME"`` another
     policy in ``ars_dist/pretrained/`` (``NAME.npz``).
 
     ``policy.act(obs)`` maps an observation of the env to an action within its bounds, so it

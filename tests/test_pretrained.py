@@ -14,12 +14,12 @@ from ars_dist.policy import theta_shape
 from rlcore.seeds import distinct_seeds
 from tests.conftest import run_cli
 
-# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the default on seed 0
-# from the zero policy (`make run`), and `pretrained:LAST_MILE`,
+# Two walkers ship (docs/reproducing.md has the commands): `pretrained`, the default on seed 1
+# from the zero policy (`make run ARGS="--seed 1"`), and `pretrained:LAST_MILE`,
 # `first_default` on seed 0 and then `last_mile --seed 300` from that walker (which shipped
 # at the default's path before; its stored init names it so).
 NOT_THETA = {"iterations", "max_env_steps", "init", "directions_per_task", "fast_env", "tensorboard"}
-TRAINED_BY = {"BipedalWalker-v3": ("default", 0, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
+TRAINED_BY = {"BipedalWalker-v3": ("default", 1, None), LAST_MILE: ("last_mile", 300, "BipedalWalker-v3.npz")}
 
 
 def test_the_shipped_policies_and_their_names():
@@ -51,10 +51,10 @@ def test_a_shipped_walker_is_plain_arrays_trained_by_a_bundled_config(name):
 
 @pytest.mark.slow
 @pytest.mark.timeout(4 * 3600)  # the suite's 600 s would stop it
-def test_the_default_on_seed_0_trains_the_shipped_walker(tmp_path):
-    """The default on seed 0 with 2 workers (`make run`) ends with the shipped walker, bit for
-    bit (6-15 minutes on 2 cores: `make test-all`)."""
-    args = ["--workers", "2", "--seed", "0", "--out", str(tmp_path / "run")]
+def test_the_default_on_seed_1_trains_the_shipped_walker(tmp_path):
+    """The default on seed 1 with 2 workers (`make run ARGS="--seed 1"`) ends with the shipped
+    walker, bit for bit (5-12 minutes on 2 cores: `make test-all`)."""
+    args = ["--workers", "2", "--seed", "1", "--out", str(tmp_path / "run")]
     done = run_cli("ars_dist.run", *args, timeout=4 * 3600)
     assert done.returncode == 0, done.stderr
     with np.load(tmp_path / "run" / "solved.npz") as ours, np.load(pretrained_path()) as shipped_walker:
@@ -80,7 +80,7 @@ def test_a_finished_course_is_progress_less_the_torque_charge(tmp_path, monkeypa
     assert 355 < r["return_plus_charge"] < 370 and r["torque_charge"] > 20
     assert r["torque_charge_per_step"] == pytest.approx(r["torque_charge"] / r["steps"], rel=0.05)
     assert r["course_reached_min"] > 0.99  # at the flag
-    assert abs(r["hull_angle_mean"]) < 0.6  # it leans 0.48 rad (WZHR's walkers ~0.6)
+    assert abs(r["hull_angle_mean"]) < 0.6  # it leans 0.26 rad (WZHR's walkers ~0.6)
     assert 0 < r["saturated_share"] < 0.2 and 0 < r["excess_per_step"] < 0.2  # rarely past the clip
     # --json sends a probe elsewhere, leaving the committed account alone
     probe = tmp_path / "probe" / "gait.json"

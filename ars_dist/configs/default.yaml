@@ -5,9 +5,10 @@
 # passes on a lucky draw: 4 of the 7 walkers that passed it in V1's validation missed its bar on
 # 100 other episodes; with the confirmation, 2 of the 6 that passed in V2's did. How we chose
 # every number, and what it gives over seeds 0-9: docs/calibration.md (this is its candidate
-# WZHRBT: WZHRB, the default before it, with a rougher grass in phase 2's training episodes;
-# WZHRB is WZHR with a bias in the linear policy, WZHR is WZH with a deadline on phase 2, and
-# WZH is WZ with half the directions from phase 2).
+# WZHRBTK: WZHRBT, the default before it, with the env's torque charge doubled in training from
+# phase 2; WZHRBT is WZHRB with a rougher grass in phase 2's training episodes, WZHRB is WZHR
+# with a bias in the linear policy, WZHR is WZH with a deadline on phase 2, and WZH is WZ with
+# half the directions from phase 2).
 #
 # The policy has a bias (policy_bias): a = theta[:, :24] (s - mean) / std + theta[:, 24], so a
 # gait can hold an offset (a knee that carries the body) directly; without it the policy acts 0
@@ -30,7 +31,10 @@
 # grass 1.5 times as rough (terrain_roughness: the random slope steps of the terrain scaled;
 # evaluations and checks run the real course): the walkers that miss the bar fall in 3-10% of
 # real episodes, too rarely for a step of 16 directions to see, and in about 30% on the rougher
-# grass (benchmarks/gait.py --terrain-roughness 1.5). From 310, phase 3 puts a fall
+# grass (benchmarks/gait.py --terrain-roughness 1.5). Its training reward also charges the
+# torque once more (action_cost 0.028, the env's own charge per unit of |torque|, so twice it in
+# all): WZHRBT's seed-5 walker reached the flag and missed the bar on its torque, 52.4 where the
+# solved seeds' walkers spent 47-48 (benchmarks/gait.py). From 310, phase 3 puts a fall
 # at -10 (from V2; winsorized, a fall weighs as the floor whatever it costs, so it changes
 # little): a walker that reaches the flag scores ~364 less the env's torque charge
 # (benchmarks/gait.py shows the account), and the last points are torque.
@@ -66,5 +70,6 @@ phases:
     num_directions: 16
     top_directions: 8
     terrain_roughness: 1.5
+    action_cost: 0.028
   - when_eval_above: 310
     fall_penalty: -10.0

@@ -6,7 +6,9 @@
 # RUN/best.npz ... --episodes 20`). The dose is the K028 probe's (the last-mile probes of the
 # torque account), not tuned. As forks of WZHRBT's phase2.npz (its runs from zero: it changes
 # nothing before phase 2) it solved 10 of seeds 0-9, the median seed at 8.97 M env steps
-# (WZHRBT: 8, 9.27 M), and 10 of seeds 210-219 (9.52 M; WZHRBT 10, 9.79 M).
+# (WZHRBT: 8, 9.27 M), and 10 of seeds 210-219 (9.52 M; WZHRBT 10, 9.79 M). Its 2-worker
+# sweep over seeds 0-9 repeated the forks and took 6.9 minutes for the median seed: the
+# eleventh default.
 tensorboard: false
 policy_bias: true
 num_directions: 32
