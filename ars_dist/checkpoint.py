@@ -7,7 +7,8 @@ and ``obs_m2``; the counters ``iteration``, ``env_steps``, ``wall_seconds``, ``b
 ``phase_starts`` (the iteration each training phase begun so far began at), ``restarts`` and
 ``restarted_at`` (how often the run restarted, and at how many env steps last),
 ``replay_seeds`` (the env seeds the next iteration replays, see ``replay_falls``), ``velocity``
-(the averaged step of ``momentum``), ``config``
+(the averaged step of ``momentum``), ``origin`` (the iteration a ``from_answer`` phase began
+a new run at), ``config``
 (the run's config as JSON) and ``format_version``. Random state needs no saving:
 every seed is a pure function of (config seed, iteration), see :mod:`ars_dist.directions`.
 """
@@ -30,10 +31,11 @@ from rlcore.files import CheckpointError, atomic_write_bytes, stored_config
 
 # 2 added phase_starts, restarts and restarted_at (the last two default to 0 when absent);
 # version 1 files (fixed-iteration phases only, never restarted) still load. replay_seeds came
-# later within version 2: a file without it replays nothing; so did velocity (absent: zeros).
+# later within version 2: a file without it replays nothing; so did velocity (absent: zeros)
+# and origin (absent: 0).
 FORMAT_VERSION = 2
 SUPPORTED = (1, 2)
-_KEYS_2 = ("phase_starts", "restarts", "restarted_at", "replay_seeds", "velocity")
+_KEYS_2 = ("phase_starts", "restarts", "restarted_at", "replay_seeds", "velocity", "origin")
 _KEYS = (
     "format_version theta obs_mean obs_std obs_count obs_m2 iteration env_steps wall_seconds best_eval config"
 ).split()
@@ -64,6 +66,8 @@ class TrainState:
         restarted_at: env_steps at the last restart (0: never restarted).
         replay_seeds: env seeds of the last iteration's directions that fell (``replay_falls``).
         velocity: (n_act, n_obs) the last averaged step (``momentum``); None: zeros.
+        origin: the iteration at which a ``from_answer`` phase began a new run from the answer so
+            far (0: none has); seeds, evaluations and their schedule count iterations from it.
     """
 
     theta: np.ndarray
@@ -77,6 +81,7 @@ class TrainState:
     restarted_at: int = 0
     replay_seeds: tuple[int, ...] = ()
     velocity: np.ndarray = None  # type: ignore[assignment]  # set to zeros by __post_init__
+    origin: int = 0
 
     def __post_init__(self) -> None:
         if self.velocity is None:
@@ -137,6 +142,7 @@ def save(path: Path, state: TrainState, cfg: ARSConfig) -> None:
         restarted_at=np.int64(state.restarted_at),
         replay_seeds=np.array(state.replay_seeds, dtype=np.int64),
         velocity=state.velocity,
+        origin=np.int64(state.origin),
         config=np.array(cfg.to_json()),
     )
     atomic_write_bytes(Path(path), buffer.getvalue())
@@ -177,6 +183,9 @@ def load(path: Path) -> tuple[TrainState, ARSConfig]:
         raise CheckpointError(f"{path}: holds non-finite values")
     obs = RunningStat(int(arrays["obs_count"]), arrays["obs_mean"].astype(np.float64), arrays["obs_m2"])
     iteration = int(arrays["iteration"])
+    origin = int(later.get("origin", 0))
+    if not 0 <= origin <= iteration:
+        raise CheckpointError(f"{path}: origin {origin} is not in [0, iteration={iteration}]")
     starts = later.get("phase_starts")
     if starts is None:  # format 1: only fixed-iteration phases existed
         phase_starts = cfg.scheduled_starts(iteration)
@@ -196,6 +205,7 @@ def load(path: Path) -> tuple[TrainState, ARSConfig]:
         int(later.get("restarted_at", 0)),
         tuple(int(s) for s in later.get("replay_seeds", ())),
         velocity,
+        origin,
     )
     return state, cfg
 

@@ -28,6 +28,9 @@ SIGMA_CHOICES = ("all", "top", "none")
 # reaching it with at most check_max_falls falls.
 PHASE_TRIGGERS = ("from_iteration", "when_eval_above", "when_check_above")
 EVAL_TRIGGERS = ("when_eval_above", "when_check_above")
+# What a phase may do as it begins, besides changing keys: from_answer: true starts it as a new
+# run from the answer so far (see ARSConfig.phases).
+PHASE_ACTIONS = ("from_answer",)
 # Keys a training phase may change: they act per iteration, so a phase boundary is just an iteration.
 PHASE_KEYS = (
     "num_directions",
@@ -228,7 +231,9 @@ class ARSConfig:
         "from_iteration: N (0-based), when_eval_above: X (from the iteration after the first cheap "
         "evaluation with mean >= X) or when_check_above: X (after the first full check, run when the "
         "cheap evaluation reaches X, with mean >= X and falls <= check_max_falls); its keys replace the "
-        "values above, later phases on top of earlier ones; decays restart at a phase's first iteration",
+        "values above, later phases on top of earlier ones; decays restart at a phase's first iteration; "
+        "from_answer: true begins a phase as a new run from the best cheap evaluation's policy so far "
+        "(docs/configs.md)",
     )
 
     def to_dict(self) -> dict[str, Any]:
@@ -248,7 +253,7 @@ class ARSConfig:
         """
         changes: dict[str, Any] = {}
         for phase in self.phases[: len(begun)]:
-            changes.update({k: v for k, v in phase.items() if k not in PHASE_TRIGGERS})
+            changes.update({k: v for k, v in phase.items() if k in PHASE_KEYS})
         return dataclasses.replace(self, phases=(), **changes), (begun[-1] if begun else 0)
 
     def advance(
@@ -408,7 +413,7 @@ def validate(cfg: ARSConfig) -> ARSConfig:
     )
     starts = [p["from_iteration"] for p in cfg.phases if "from_iteration" in p]
     require(starts == sorted(set(starts)), f"phases: from_iteration must increase, got {starts}")
-    for trigger in EVAL_TRIGGERS:
+    for trigger in (*EVAL_TRIGGERS, *PHASE_ACTIONS):
         require(
             cfg.eval_every >= 1 or all(trigger not in p for p in cfg.phases),
             f"phases: {trigger} needs the cheap evaluation (eval_every >= 1)",
@@ -530,14 +535,18 @@ def _check_phases(raw: Any) -> tuple[dict[str, Any], ...]:
             or not math.isfinite(threshold)
         ):
             raise ConfigError(f"phases[{k}]: {triggers[0]} must be a number, got {threshold!r}")
-        unknown = sorted(set(phase) - {*PHASE_TRIGGERS, *PHASE_KEYS})
+        unknown = sorted(set(phase) - {*PHASE_TRIGGERS, *PHASE_KEYS, *PHASE_ACTIONS})
         if unknown:
             raise ConfigError(
-                f"phases[{k}]: {unknown[0]!r} cannot change in a phase (phase keys: {', '.join(PHASE_KEYS)})"
+                f"phases[{k}]: {unknown[0]!r} cannot change in a phase (phase keys: "
+                f"{', '.join((*PHASE_KEYS, *PHASE_ACTIONS))})"
             )
+        for action in PHASE_ACTIONS:
+            if action in phase and not isinstance(phase[action], bool):
+                raise ConfigError(f"phases[{k}]: {action} must be true or false, got {phase[action]!r}")
         try:
             checked = {
-                name: check_type(name, value, _TYPES)
+                name: check_type(name, value, _TYPES) if name in PHASE_KEYS else value
                 for name, value in phase.items()
                 if name not in PHASE_TRIGGERS
             }

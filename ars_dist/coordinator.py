@@ -11,6 +11,7 @@ import dataclasses
 import functools
 import logging
 import time
+from collections.abc import Callable
 from typing import Any, Protocol
 
 import numpy as np
@@ -152,13 +153,38 @@ class Trainer:
             replay_seeds=(),
         )
 
+    def start_from_answer(self, answer: Callable[[], TrainState | None]) -> bool:
+        """Begins the latest phase begun as a new run from answer() (the run's answer so far; None:
+        the current state) when that phase asks for it (``from_answer``) and has not had it yet;
+        returns whether it did. The iteration, env-step and restart counters go on."""
+        state = self.state
+        starts = [s for k, s in enumerate(state.phase_starts) if self.cfg.phases[k].get("from_answer")]
+        if not starts or starts[-1] <= state.origin:
+            return False
+        source = answer() or state
+        log.info(
+            "iteration %d: the phase begins as a new run from the answer so far (iteration %d)",
+            state.iteration,
+            source.iteration,
+        )
+        self.state = dataclasses.replace(
+            state,
+            theta=source.theta.copy(),
+            velocity=np.zeros_like(source.theta),
+            obs=source.obs,
+            best_eval=float("-inf"),
+            replay_seeds=(),
+            origin=starts[-1],
+        )
+        return True
+
     def iterate(self) -> dict[str, Any]:
         """Runs one iteration (Algorithm 2, one pass of its outer loop); returns its metrics row."""
         started = time.perf_counter()
         self.begin_phases()
         state, i = self.state, self.state.iteration
         cfg, step_size, noise_std = self._schedule()
-        direction_seeds, env_seeds = iteration_seeds(cfg.seed, i, cfg.num_directions)
+        direction_seeds, env_seeds = iteration_seeds(cfg.seed, i - state.origin, cfg.num_directions)
         replayed = state.replay_seeds[: cfg.replay_falls]
         env_seeds[: len(replayed)] = replayed
         deltas = directions(direction_seeds, state.theta.shape, self.mirror)
@@ -269,9 +295,10 @@ class Trainer:
         return results, seconds
 
     def evaluate(self, stream: int, episodes: int, state: TrainState | None = None) -> EvalSummary:
-        """Evaluates the policy of state (default: the current one) on fresh seeds of (stream, iteration)."""
+        """Evaluates the policy of state (default: the current one) on fresh seeds of (stream,
+        iteration counted from the state's origin)."""
         state = state or self.state
-        episode_seeds = seeds(self.cfg.seed, stream, state.iteration, episodes)
+        episode_seeds = seeds(self.cfg.seed, stream, state.iteration - state.origin, episodes)
         return evaluate_policy(self.pool, self.policy(state), episode_seeds, self.cfg.threshold)
 
 

@@ -63,7 +63,9 @@ def train_in(
     A new run creates run_dir and writes ``config.yaml``; a resumed run that had passed its
     full check stays solved (with ``stop_when_solved`` it trains no further). A fork (state from
     :func:`fork_state`, fork the checkpoint it came from) also writes the run's metrics rows up
-    to the fork, ``fork.json`` (where it came from) and its first checkpoint.
+    to the fork, ``fork.json`` (where it came from), the run's ``best.npz`` when it is from
+    before the fork (the answer a from_answer phase begins from; the fork's first evaluation
+    replaces it) and its first checkpoint.
     """
     info = describe_env(cfg.env_id)
     if state is None or fork is not None:
@@ -76,6 +78,9 @@ def train_in(
             shutil.copyfile(fork.parent / "metrics.csv", run_dir / "metrics.csv")
         record = {"source": str(fork.resolve()), "iteration": state.iteration, "env_steps": state.env_steps}
         atomic_write_bytes(run_dir / "fork.json", json.dumps(record, indent=1).encode())
+        best = fork.parent / "best.npz"  # the run's answer as of the fork, if it is from before it
+        if best.is_file() and checkpoint.load(best)[0].iteration <= state.iteration:
+            shutil.copyfile(best, run_dir / "best.npz")
         checkpoint.save(run_dir / "checkpoint.npz", state, cfg)
     trainer = Trainer(cfg, pool, state, info.low, info.high)
     trainer.solved = (run_dir / "solved.npz").is_file()
@@ -99,13 +104,16 @@ def train(
     does), ``solved.npz`` and at the end ``result.json`` (see :func:`finish`).
     """
     cfg = trainer.cfg
+    _begin_phases(trainer, run_dir)  # a run resumed or forked where a phase is due begins it first
+    _save_phase_starts(trainer.state, run_dir, cfg)
     while not trainer.finished():
         started = time.perf_counter()
         row = trainer.iterate()
-        i = trainer.state.iteration
+        i = trainer.state.iteration - trainer.state.origin
         if cfg.eval_every and (i % cfg.eval_every == 0 or trainer.budget_spent()):
             _evaluate_into(trainer, row, run_dir)
         trainer.restart_if_due()
+        _begin_phases(trainer, run_dir)
         trainer.state.wall_seconds += time.perf_counter() - started
         row["wall_seconds"] = trainer.state.wall_seconds
         # The row first: a stop between the two leaves a row after the checkpoint, which resume
@@ -118,11 +126,25 @@ def train(
     return finish(trainer, run_dir)
 
 
+def _begin_phases(trainer: Trainer, run_dir: Path) -> None:
+    """Begins the phases due before the next iteration (as it would), a from_answer one from the
+    run's answer so far (solved.npz, else best.npz; the latest state before any), so the
+    checkpoint saved next holds the state the phase begins from."""
+
+    def answer() -> TrainState | None:
+        files = [run_dir / name for name in checkpoint.ANSWERS[:2] if (run_dir / name).is_file()]
+        return checkpoint.load(files[0])[0] if files else None
+
+    trainer.begin_phases()
+    trainer.start_from_answer(answer)
+
+
 def _save_phase_starts(state: TrainState, run_dir: Path, cfg: ARSConfig) -> None:
-    """``phaseK.npz``: the state at which phase K (from 1) began, for each phase an evaluation has
-    just begun (no iteration has run under it yet), the latest attempt's after a restart: what
-    ``--fork`` continues under a config that changes phase K or later (see :func:`fork_state`).
-    Written before the checkpoint, so a resumed iteration writes it again."""
+    """``phaseK.npz``: the state at which phase K (from 1) began, for each phase just begun (no
+    iteration has run under it yet; a from_answer phase's once it has started from the answer),
+    the latest attempt's after a restart: what ``--fork`` continues under a config that changes
+    phase K or later (see :func:`fork_state`). Written before the checkpoint, so a resumed
+    iteration writes it again."""
     for k, start in enumerate(state.phase_starts):
         if start == state.iteration:
             checkpoint.save(run_dir / f"phase{k + 1}.npz", state, cfg)

@@ -47,10 +47,15 @@ def _columns() -> str:
 
 
 def _phase_keys() -> str:
-    from ars_dist.config import PHASE_KEYS, PHASE_TRIGGERS
+    from ars_dist.config import PHASE_ACTIONS, PHASE_KEYS, PHASE_TRIGGERS
 
-    triggers = ", ".join(f"`{t}`" for t in PHASE_TRIGGERS)
-    return f"Triggers: {triggers}. Keys a phase may change: {', '.join(f'`{k}`' for k in PHASE_KEYS)}.\n"
+    def listed(keys: tuple[str, ...]) -> str:
+        return ", ".join(f"`{k}`" for k in keys)
+
+    return (
+        f"Triggers: {listed(PHASE_TRIGGERS)}. Keys a phase may change: {listed(PHASE_KEYS)}. "
+        f"What a phase may do as it begins: {listed(PHASE_ACTIONS)}.\n"
+    )
 
 
 CLIS = ("ars_dist.run", "ars_dist.evaluate", "ars_dist.sweep", "ars_dist.plot", "dqn.run", "dqn.evaluate")

@@ -304,6 +304,103 @@ def test_a_new_run_can_start_from_another_runs_theta_and_statistics(tmp_path):
         )
 
 
+# Phase 1 begins at iteration 5 as a new run from the answer so far (the better of the cheap
+# evaluations at iterations 2 and 4), on the unmodified reward.
+FROM_ANSWER = {**TINY_SHAPED, "phases": [{"from_iteration": 5, "from_answer": True, "reward_clip": None}]}
+_COUNTERS = ("iteration", "env_steps", "train/phase", *_TIMES)
+
+
+def test_a_from_answer_phase_trains_as_a_new_run_from_the_answer_bit_for_bit(tmp_path):
+    whole, result = _train(from_mapping({**FROM_ANSWER, "iterations": 9}), tmp_path / "run")
+    assert whole.state.origin == 5
+    # The same thing in two runs: four iterations, then a new run from their answer.
+    _train(from_mapping({**TINY_SHAPED, "iterations": 4}), tmp_path / "first")
+    cfg = from_mapping({**TINY_SHAPED, "reward_clip": None, "iterations": 4, "init": str(tmp_path / "first")})
+    second, reference = _train(cfg, tmp_path / "second", checkpoint.initial_state(cfg, 4, 24))
+
+    answer, _ = checkpoint.load(tmp_path / "first" / "best.npz")
+    began, _ = checkpoint.load(tmp_path / "run" / "phase1.npz")  # the answer the phase began from
+    np.testing.assert_array_equal(began.theta, answer.theta)
+    assert (began.iteration, began.origin, began.best_eval) == (5, 5, float("-inf"))
+    np.testing.assert_array_equal(whole.state.theta, second.state.theta)
+    np.testing.assert_array_equal(whole.state.obs.m2, second.state.obs.m2)
+    assert result.check.episodes == reference.check.episodes
+    assert result.answer_iteration == 5 + reference.answer_iteration
+    rows, two = (read_metrics(tmp_path / d / "metrics.csv") for d in ("run", "second"))
+    assert [r["train/phase"] for r in rows] == ["0"] * 5 + ["1"] * 4
+    assert [{k: v for k, v in r.items() if k not in _COUNTERS} for r in rows[5:]] == [
+        {k: v for k, v in r.items() if k not in _COUNTERS} for r in two
+    ]
+
+    # Stopped right where the phase began: the checkpoint holds the answer, and the resumed run
+    # goes on as the whole one did.
+    _train(from_mapping({**FROM_ANSWER, "iterations": 5}), tmp_path / "split")
+    state, stored = checkpoint.load(tmp_path / "split" / "checkpoint.npz")
+    np.testing.assert_array_equal(state.theta, answer.theta)
+    resumed, _ = _train(from_mapping({"iterations": 9}, base=stored), tmp_path / "split", state)
+    np.testing.assert_array_equal(resumed.state.theta, whole.state.theta)
+    assert resumed.state.origin == 5
+
+
+def test_a_fork_where_a_from_answer_phase_is_due_begins_it_from_the_runs_answer(tmp_path):
+    """A run without phases forked at its end under a config whose from_answer phase begins
+    there: the fork starts from the run's answer (seed 1's is its evaluation at iteration 2, not
+    its latest state) and trains as that config from zero does."""
+    _train(from_mapping({**TINY_SHAPED, "iterations": 4, "seed": 1}), tmp_path / "run")
+    source = tmp_path / "run" / "checkpoint.npz"
+    state, run_cfg = checkpoint.load(source)
+    phases = [{**FROM_ANSWER["phases"][0], "from_iteration": 4}]
+    cfg = from_mapping({**FROM_ANSWER, "phases": phases, "iterations": 8, "seed": 1})
+    forked = fork_state(source, state, run_cfg, cfg)
+    result = train_in(tmp_path / "fork", cfg, LocalPool(cfg.env_id), forked, fork=source)
+    zero, from_zero = _train(cfg, tmp_path / "zero")
+    end, _ = checkpoint.load(tmp_path / "fork" / "checkpoint.npz")
+    np.testing.assert_array_equal(end.theta, zero.state.theta)
+    assert (end.origin, zero.state.origin) == (4, 4)
+    assert result.check.episodes == from_zero.check.episodes
+    began, _ = checkpoint.load(tmp_path / "fork" / "phase1.npz")
+    answer, _ = checkpoint.load(tmp_path / "run" / "best.npz")
+    assert answer.iteration == 2
+    np.testing.assert_array_equal(began.theta, answer.theta)
+
+
+def test_a_from_answer_phase_before_any_evaluation_goes_on_from_the_latest_state(tmp_path):
+    phases = [{"from_iteration": 1, "from_answer": True}]
+    _train(from_mapping({**TINY_SHAPED, "iterations": 2, "phases": phases}), tmp_path / "run")
+    reference, _ = _train(from_mapping({**TINY_SHAPED, "iterations": 1}), tmp_path / "one")
+    began, _ = checkpoint.load(tmp_path / "run" / "phase1.npz")  # no evaluation before iteration 2
+    assert (began.iteration, began.origin) == (1, 1)
+    np.testing.assert_array_equal(began.theta, reference.state.theta)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (
+            {"phases": [{"from_iteration": 2, "from_answer": 1}]},
+            r"phases\[0\]: from_answer must be true or false",
+        ),
+        (
+            {"eval_every": 0, "phases": [{"from_iteration": 2, "from_answer": True}]},
+            r"phases: from_answer needs the cheap evaluation",
+        ),
+        ({"from_answer": True}, r"from_answer"),
+    ],
+)
+def test_a_bad_from_answer_is_refused(change, message):
+    with pytest.raises(ConfigError, match=message):
+        from_mapping(change)
+
+
+def test_a_checkpoint_whose_origin_is_past_its_iteration_is_refused(tmp_path):
+    cfg = from_mapping({})
+    checkpoint.save(
+        tmp_path / "bad.npz", TrainState(np.ones((4, 24)), RunningStat.empty(24), 3, origin=4), cfg
+    )
+    with pytest.raises(checkpoint.CheckpointError, match=r"origin 4 is not in \[0, iteration=3\]"):
+        checkpoint.load(tmp_path / "bad.npz")
+
+
 def test_a_phase_may_change_the_number_of_directions():
     cfg = from_mapping(
         {**TINY_SHAPED, "iterations": 3, "eval_every": 0}
