@@ -75,7 +75,8 @@ def test_a_two_trial_sweep_equals_the_cli_runs_bit_for_bit(full_run, tmp_path):
 
 def test_a_stopped_sweep_resumes_and_its_trials_equal_uninterrupted_runs(tmp_path):
     config = tmp_path / "tiny.yaml"
-    config.write_text(yaml.safe_dump(TINY))
+    # evaluations (2 episodes of up to 1,600 steps) are most of TINY's time: fewer of them here
+    config.write_text(yaml.safe_dump({**TINY, "eval_every": 10}))
     out = tmp_path / "sweep"
     # 2 workers a trial: one trial at a time, so the second has not begun when the sweep stops;
     # enough iterations that a trial is still running when Tune gets to a signal

@@ -14,6 +14,12 @@
 #   python -m ars_dist.run --config docs/calibration/HC7.yaml --seed 2 --workers 1 --out runs/hardcore/HC7_s2
 # Result (docs/hardcore.md): it does not pay. Seed 1 -54.6 (92% falls, 0.23 of the course),
 # seed 2 -63.5 (89%, 0.20): the mean over seeds 0-2 -44.6; HC5's lead was seed 0's.
+# Then 30 M env steps, as HC5_s0 went on to (-15.6 at 20 M, -0.3 at 30 M): is it the budget?
+#   python -m ars_dist.run --resume runs/hardcore/HC7_s1 --max-env-steps 30000000   (and HC7_s2)
+# The rule, written before the runs continued: the budget pays if at 30 M both seeds' checks
+# beat their 20 M checks and their mean beats the 20 M mean (-59.05) by at least 10, each still
+# walking (0.15 of the course). HC7 at 30 M replaces HC6 as the bundled `hardcore` if, besides,
+# its mean over seeds 0-2 (seed 0: -0.3) beats HC6's -41.5 by at least 10.
 env_id: BipedalWalkerHardcore-v3
 init: pretrained:BipedalWalker-v3_last_mile
 num_directions: 32
