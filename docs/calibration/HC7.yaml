@@ -20,6 +20,9 @@
 # beat their 20 M checks and their mean beats the 20 M mean (-59.05) by at least 10, each still
 # walking (0.15 of the course). HC7 at 30 M replaces HC6 as the bundled `hardcore` if, besides,
 # its mean over seeds 0-2 (seed 0: -0.3) beats HC6's -41.5 by at least 10.
+# Result (docs/hardcore.md): the budget does not pay by that rule. Seed 2 gains (-18.9, 52%
+# falls, 0.29 of the course: it falls less by standing before stumps), seed 1 does not (-55.1,
+# 93%); their mean -37.0 (+22.0), over seeds 0-2 -24.8. The bundled `hardcore` stays HC6.
 env_id: BipedalWalkerHardcore-v3
 init: pretrained:BipedalWalker-v3_last_mile
 num_directions: 32
