@@ -9,6 +9,13 @@
 #   python -m ars_dist.run --config docs/calibration/HC6.yaml --seed 0 --workers 1 --out runs/hardcore/HC6_s0
 # Result (docs/hardcore.md): it pays (check -28.6 with 75% falls, 0.26 of the course) and is
 # now the bundled `hardcore` config; its seed-0 answer ships as pretrained:BipedalWalkerHardcore-v3.
+# Then 30 M env steps (HC7's seed 2 gained from 20 M to 30 M, its seed 1 did not):
+#   python -m ars_dist.run --resume runs/hardcore/HC6_s0 --max-env-steps 30000000 --workers 1
+#   python -m ars_dist.run --resume runs/hardcore/hardcore_s1 --max-env-steps 30000000 --workers 1
+# The rule, written before they continued (HC7's): the bundled `hardcore` trains 30 M env steps
+# if at 30 M both seeds' checks beat their 20 M checks (-28.6, -54.4), their mean beats the 20 M
+# mean (-41.5) by at least 10, and each still walks (0.15 of the course); seed 0's 30 M answer
+# then ships as pretrained:BipedalWalkerHardcore-v3.
 env_id: BipedalWalkerHardcore-v3
 init: pretrained:BipedalWalker-v3_last_mile
 num_directions: 32
