@@ -8,9 +8,10 @@
 # From iteration 432 (10 M env steps) training takes the unmodified reward, the fall at -100,
 # weighed with winsorized returns (a fall on one course counts as a bad episode, not as a -100
 # that outweighs every crossing), so the walker keeps its crossings and falls less. Full
-# 2000-step episodes throughout. The answer is the best policy of the cheap 10-episode
-# evaluations, on Hardcore's own reward and limit; gymnasium's 300 is far out of reach, so the
-# run goes to its env-step budget. Its seed-0 answer ships as `pretrained:BipedalWalkerHardcore-v3`.
+# 2000-step episodes throughout, 30 M env steps (at 20 M both seeds scored lower). The answer
+# is the best policy of the cheap 10-episode evaluations, on Hardcore's own reward and limit;
+# gymnasium's 300 is far out of reach, so the run goes to its env-step budget. Its seed-0
+# answer ships as `pretrained:BipedalWalkerHardcore-v3`.
 env_id: BipedalWalkerHardcore-v3
 init: pretrained:BipedalWalker-v3_last_mile
 num_directions: 32
@@ -20,7 +21,7 @@ noise_std: 0.03
 reward_clip: 1.0
 max_episode_steps: null
 iterations: 5000
-max_env_steps: 20000000
+max_env_steps: 30000000
 phases:
   - from_iteration: 432
     reward_clip: null

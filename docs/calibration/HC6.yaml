@@ -16,6 +16,8 @@
 # if at 30 M both seeds' checks beat their 20 M checks (-28.6, -54.4), their mean beats the 20 M
 # mean (-41.5) by at least 10, and each still walks (0.15 of the course); seed 0's 30 M answer
 # then ships as pretrained:BipedalWalkerHardcore-v3.
+# Result (docs/hardcore.md): it pays. Seed 0 +6.0 (67% falls, 0.30 of the course), seed 1 -40.4
+# (55%, 0.26): the mean -17.2. The bundled `hardcore` trains 30 M env steps; seed 0's answer ships.
 env_id: BipedalWalkerHardcore-v3
 init: pretrained:BipedalWalker-v3_last_mile
 num_directions: 32
@@ -25,7 +27,7 @@ noise_std: 0.03
 reward_clip: 1.0
 max_episode_steps: null
 iterations: 5000
-max_env_steps: 20000000
+max_env_steps: 20000000  # the bundled hardcore: 30000000 (the rule above)
 phases:
   - from_iteration: 432
     reward_clip: null
